@@ -1,0 +1,13 @@
+# The `human` executable: option parsing and the private X server; the work is done by
+# libhuman (human_core) and human_widgets.
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(human
+  main.cpp
+  commands.cpp
+  private_x_server.cpp
+)
+target_link_libraries(human PRIVATE human_widgets human_core CLI11::CLI11
+                                    nlohmann_json::nlohmann_json)
+target_compile_definitions(human PRIVATE HUMAN_VERSION="${PROJECT_VERSION}")

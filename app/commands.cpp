@@ -1,0 +1,157 @@
+#include "commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "human/io.h"
+#include "human/mesh.h"
+#include "human/tessellate.h"
+#include "human/widgets/render.h"
+#include "private_x_server.h"
+
+namespace human::app {
+namespace {
+
+// Loads and validates; a ModelError from the loader gets the file name in front.
+human::Body load(const std::string& path) {
+  try {
+    return human::loadBody(path);
+  } catch (const human::ModelError& e) {
+    const std::string what = e.what();
+    if (what.rfind(path, 0) == 0) throw;
+    throw human::ModelError(path + ": " + what);
+  }
+}
+
+std::string baseName(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
+// 92160 -> "92,160"
+std::string grouped(long long v) {
+  std::string digits = std::to_string(v < 0 ? -v : v), out;
+  for (size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return v < 0 ? "-" + out : out;
+}
+
+struct Counts {
+  int segments = 0, chains = 0, rings = 0, points = 0;
+};
+
+Counts count(const human::Body& body) {
+  Counts c;
+  c.segments = body.size();
+  c.chains = static_cast<int>(body.chains().size());
+  for (const human::Segment& s : body.segments()) {
+    c.rings += static_cast<int>(s.rings.size());
+    for (const human::Ring& r : s.rings) c.points += static_cast<int>(r.points.size());
+  }
+  return c;
+}
+
+}  // namespace
+
+int runRender(const RenderArgs& args) {
+  const human::Body body = load(args.model);
+  human::Tessellator tessellator(args.samples);
+  const human::Mesh& mesh = tessellator.build(body);
+
+  human::widgets::RenderOptions options;
+  options.width = args.width;
+  options.height = args.height;
+  options.skeleton = args.skeleton;
+  options.timedFrames = args.timeFrames;
+  options.four = args.view == "four";
+  if (!options.four) options.view = *human::widgets::parseView(args.view);
+  // No paths, dates or versions here: the same model must give the same image anywhere.
+  std::ostringstream info;
+  info << "MODEL  " << (body.name.empty() ? "(unnamed)" : body.name) << "  ("
+       << baseName(args.model) << ")      SEGMENTS  " << body.size() << "      PATCHES  "
+       << grouped(tessellator.stats().patchesTotal) << "      TRIANGLES  "
+       << grouped(static_cast<long long>(mesh.triangles.size()));
+  options.info = info.str();
+
+  std::optional<PrivateXServer> xserver;
+  if (PrivateXServer::needed()) xserver.emplace(args.width, args.height, args.verbose);
+
+  const human::widgets::RenderTimes t =
+      human::widgets::renderToPng(body, mesh, options, args.output);
+  if (args.verbose || args.timeFrames > 0) {
+    std::fprintf(stderr, "human: scene %.1f ms, first frame %.1f ms, png %.1f ms",
+                 1e3 * t.sceneSeconds, 1e3 * t.renderSeconds, 1e3 * t.writeSeconds);
+    if (args.timeFrames > 0) {
+      std::fprintf(stderr, ", mean of %d more frames %.1f ms", args.timeFrames,
+                   1e3 * t.frameSeconds);
+    }
+    std::fprintf(stderr, "\n");
+  }
+  return kOk;
+}
+
+int runInfo(const InfoArgs& args) {
+  const human::Body body = load(args.model);
+  human::Tessellator tessellator(args.samples);
+  const human::Mesh& mesh = tessellator.build(body);
+  const human::MeshMeasures m = human::measure(mesh);
+  const Counts c = count(body);
+  const int patches = tessellator.stats().patchesTotal;
+
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["file"] = args.model;
+    j["name"] = body.name;
+    j["segments"] = c.segments;
+    j["chains"] = c.chains;
+    j["rings"] = c.rings;
+    j["points"] = c.points;
+    j["patches"] = patches;
+    j["samples"] = args.samples;
+    j["vertices"] = mesh.positions.size();
+    j["triangles"] = mesh.triangles.size();
+    j["bounds"] = {{"min", {m.boundsMin.x(), m.boundsMin.y(), m.boundsMin.z()}},
+                   {"max", {m.boundsMax.x(), m.boundsMax.y(), m.boundsMax.z()}}};
+    j["area"] = m.area;
+    j["volume"] = m.volume;
+    j["boundaryEdges"] = m.boundaryEdges;
+    j["nonManifoldEdges"] = m.nonManifoldEdges;
+    std::cout << j.dump(2) << "\n";
+    return kOk;
+  }
+
+  const Eigen::Vector3d size = m.boundsMax - m.boundsMin;
+  auto row = [](const char* label, const std::string& value) {
+    std::printf("%-16s %s\n", label, value.c_str());
+  };
+  auto fmt = [](const char* f, auto... v) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, f, v...);
+    return std::string(buffer);
+  };
+  row("model", (body.name.empty() ? "(unnamed)" : body.name) + "  (" + args.model + ")");
+  row("segments", grouped(c.segments));
+  row("chains", grouped(c.chains));
+  row("rings", grouped(c.rings));
+  row("control points", grouped(c.points));
+  row("patches", grouped(patches));
+  row("vertices", grouped(static_cast<long long>(mesh.positions.size())) +
+                      fmt("  (%d x %d samples a patch)", args.samples, args.samples));
+  row("triangles", grouped(static_cast<long long>(mesh.triangles.size())));
+  row("bounds x", fmt("%+.4f .. %+.4f m", m.boundsMin.x(), m.boundsMax.x()));
+  row("bounds y", fmt("%+.4f .. %+.4f m", m.boundsMin.y(), m.boundsMax.y()));
+  row("bounds z", fmt("%+.4f .. %+.4f m", m.boundsMin.z(), m.boundsMax.z()));
+  row("size", fmt("%.4f x %.4f x %.4f m", size.x(), size.y(), size.z()));
+  row("surface area", fmt("%.4f m^2", m.area));
+  row("volume", fmt("%.5f m^3  (sum over the closed chains)", m.volume));
+  row("boundary edges", grouped(m.boundaryEdges));
+  row("non-manifold", grouped(m.nonManifoldEdges));
+  return kOk;
+}
+
+}  // namespace human::app

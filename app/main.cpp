@@ -1,0 +1,120 @@
+// human: the command line of the human surface modeller (thesis: Chung 1987).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "commands.h"
+#include "human/body.h"
+#include "human/io.h"
+#include "human/widgets/png_output.h"
+#include "human/widgets/version.h"
+#include "private_x_server.h"
+
+namespace {
+
+using human::app::kBadInput;
+using human::app::kInternal;
+
+// "1280x800" -> width, height; an error text for CLI11 otherwise.
+std::string parseSize(const std::string& text, int& width, int& height) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X')) {
+    return "size must look like 1280x800";
+  }
+  if (w < 16 || h < 16 || w > 8192 || h > 8192) return "width and height must be 16..8192";
+  width = w;
+  height = h;
+  return "";
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"human: a human surface modeller on cardinal splines (Chung 1987)", "human"};
+  app.set_version_flag("--version", std::string("human ") + HUMAN_VERSION + " (VTK " +
+                                        human::widgets::vtkVersion() + ")");
+  app.require_subcommand(1);
+  app.fallthrough();  // --verbose may come after the subcommand
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose,
+               "Say what happens on stderr (the private Xvfb's pid, timings)");
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("human: ") + e.what() + "\nRun with --help for more information.\n";
+  });
+
+  human::app::RenderArgs render;
+  std::string size = "1280x800";
+  CLI::App* renderCmd =
+      app.add_subcommand("render", "Render the shaded surface and the skeleton offscreen to a PNG");
+  renderCmd->add_option("model", render.model, "Model file (JSON)")->required();
+  renderCmd->add_option("-o,--output", render.output, "PNG file to write")->required();
+  renderCmd
+      ->add_option("--view", render.view,
+                   "front, side, top, perspective or four (the thesis layout)")
+      ->check(CLI::IsMember({"front", "side", "top", "perspective", "global", "four"}))
+      ->capture_default_str();
+  renderCmd->add_option("--size", size, "Image size WIDTHxHEIGHT")
+      ->check(CLI::Validator(
+          [&render](std::string& s) { return parseSize(s, render.width, render.height); }, "WxH"))
+      ->capture_default_str();
+  renderCmd->add_option("--samples", render.samples, "Samples per patch edge")
+      ->check(CLI::Range(2, 64))
+      ->capture_default_str();
+  bool noSkeleton = false;
+  renderCmd->add_flag("--no-skeleton", noSkeleton, "Draw the surface only");
+  renderCmd
+      ->add_option("--time-frames", render.timeFrames,
+                   "Render this many more frames and print the mean frame time")
+      ->check(CLI::Range(0, 1000));
+
+  human::app::InfoArgs info;
+  CLI::App* infoCmd = app.add_subcommand(
+      "info", "Print counts, bounds, surface area and volume of a model (needs no display)");
+  infoCmd->add_option("model", info.model, "Model file (JSON)")->required();
+  infoCmd->add_option("--samples", info.samples, "Samples per patch edge")
+      ->check(CLI::Range(2, 64))
+      ->capture_default_str();
+  infoCmd->add_flag("--json", info.json, "Machine-readable output");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kBadInput;  // help and version are successes
+  }
+
+  if (*renderCmd) {
+    render.skeleton = !noSkeleton;
+    render.verbose = verbose;
+    return human::app::runRender(render);
+  }
+  return human::app::runInfo(info);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Every exception ends here: bad input is 2, anything else 3. The private X server, if one
+  // was started, has already been stopped by its destructor during unwinding.
+  try {
+    return run(argc, argv);
+  } catch (const human::ParseError& e) {
+    std::fprintf(stderr, "human: %s\n", e.what());
+    return kBadInput;
+  } catch (const human::ModelError& e) {
+    std::fprintf(stderr, "human: %s\n", e.what());
+    return kBadInput;
+  } catch (const human::widgets::OutputError& e) {
+    std::fprintf(stderr, "human: %s\n", e.what());
+    return kBadInput;
+  } catch (const human::app::XServerError& e) {
+    std::fprintf(stderr, "human: %s\n", e.what());
+    return kInternal;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "human: internal error: %s\n", e.what());
+    return kInternal;
+  } catch (...) {
+    std::fprintf(stderr, "human: internal error\n");
+    return kInternal;
+  }
+}

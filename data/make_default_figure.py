@@ -1,0 +1,305 @@
+#!/usr/bin/env python3
+"""Writes data/default.json, the bundled default figure (thesis figure 3-2).
+
+Joint positions follow the segment proportions of Winter, *Biomechanics and Motor Control of
+Human Movement* (4th ed., Wiley 2009), figure 4.1 (after Drillis and Contini), as fractions of
+the stature H. Ring girths were chosen by eye to read as an adult in the four views. The right
+side is described here; the left side mirrors it (thesis 7.2). Run: python3 make_default_figure.py
+"""
+import json
+import re
+import math
+import os
+
+H = 1.75  # stature, metres
+
+# Winter figure 4.1: heights of landmarks as fractions of H.
+HEAD_TOP, CHIN, SHOULDER, CHEST = 1.000, 0.870, 0.818, 0.720
+ELBOW, WRIST, KNUCKLE = 0.630, 0.485, 0.377
+HIP, KNEE, ANKLE = 0.530, 0.285, 0.039
+SHOULDER_WIDTH, HIP_WIDTH, FOOT_LENGTH, FOOT_WIDTH = 0.259, 0.191, 0.152, 0.055
+UPPER_ARM, FOREARM, HAND = 0.186, 0.146, 0.108
+THIGH, SHANK = 0.245, 0.246
+
+N = 6  # points a ring (thesis 3.3)
+HIP_TILT = float(os.environ.get("HIP_TILT", "-20"))
+
+
+def add(a, b): return [a[i] + b[i] for i in range(3)]
+def sub(a, b): return [a[i] - b[i] for i in range(3)]
+def mul(a, s): return [a[i] * s for i in range(3)]
+def dot(a, b): return sum(a[i] * b[i] for i in range(3))
+def cross(a, b): return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+def norm(a): return math.sqrt(dot(a, a))
+def unit(a): return mul(a, 1 / norm(a))
+
+
+def frame(z, yhint):
+    """Columns x, y, z of a right-handed frame with z along the segment."""
+    z = unit(z)
+    y = unit(sub(yhint, mul(z, dot(yhint, z))))
+    return [cross(y, z), y, z]
+
+
+def mat(cols):  # row-major matrix from columns
+    return [[cols[c][r] for c in range(3)] for r in range(3)]
+
+
+def matmul(a, b):
+    return [[sum(a[r][k] * b[k][c] for k in range(3)) for c in range(3)] for r in range(3)]
+
+
+def transpose(a):
+    return [[a[c][r] for c in range(3)] for r in range(3)]
+
+
+def matvec(a, v):
+    return [sum(a[r][k] * v[k] for k in range(3)) for r in range(3)]
+
+
+def angles(r):
+    """(rx, ry, rz) in degrees with r = R_y(ry) R_x(rx) R_z(rz), as the model file stores them."""
+    rx = math.asin(max(-1.0, min(1.0, -r[1][2])))
+    ry = math.atan2(r[0][2], r[2][2])
+    rz = math.atan2(r[1][0], r[1][1])
+    return [round(math.degrees(a), 6) for a in (rx, ry, rz)]
+
+
+def ring(tz, a, b, dy=0.0, tilt=0.0, pole=False, squash=None):
+    """A ring of N points on an ellipse of half-widths a (x) and b (y), centre shifted by dy.
+    `squash` optionally scales the points at the +y (front) and -y (back) sides."""
+    pts = []
+    for j in range(N):
+        t = 2 * math.pi * j / N
+        x, y = a * math.cos(t), b * math.sin(t)
+        if squash:
+            y *= squash[0] if y > 0 else squash[1]
+        pts.append([round(x * H, 5), round((y + dy) * H, 5)])
+    r = {"tz": round(tz * H, 5), "tilt_deg": tilt, "twist_deg": 0, "sx": 0 if pole else 1,
+         "sy": 0 if pole else 1, "points": pts}
+    return r
+
+
+# Joints in world coordinates (z up, the figure faces +y, +x is its right), as fractions of H.
+ROOT = [0, 0, 0.575]
+LUMBAR = [0, 0, 0.640]
+THORAX = [0, 0, CHEST]
+NECK = [0, -0.005, 0.830]
+SKULL = [0, 0.000, 0.875]
+R_STERNUM = [0.012, 0.02, 0.815]
+R_SHOULDER = [0.118, -0.005, 0.812]
+abduct = math.radians(8)
+R_ELBOW = add(R_SHOULDER, [UPPER_ARM * math.sin(abduct), 0, -UPPER_ARM * math.cos(abduct)])
+R_WRIST = add(R_ELBOW, [FOREARM * math.sin(abduct), 0.01, -FOREARM * math.cos(abduct)])
+R_HIP = [0.050, 0.005, HIP]
+R_KNEE = [0.055, 0.005, KNEE]
+R_ANKLE = [0.058, -0.005, ANKLE]
+R_TOE = add(R_ANKLE, [0.005, FOOT_LENGTH * 0.74, -0.030])
+
+UP, DOWN, FWD = [0, 0, 1], [0, 0, -1], [0, 1, 0]
+
+# name, parent, proximal joint, distal joint, local y hint (world), rings
+# Ring tz and sizes are fractions of H; tz may lie outside [0, L] (a tube begins inside its
+# parent, thesis 4.3.2 and DESIGN: branch joints).
+segments = [
+    ("pelvis", None, ROOT, LUMBAR, FWD, [
+        ring(-0.105, 0.07, 0.05, pole=True),
+        ring(-0.090, 0.066, 0.052, dy=-0.006),
+        ring(-0.055, 0.092, 0.066, dy=-0.010, squash=(0.85, 1.15)),
+        ring(-0.010, 0.096, 0.064, dy=-0.006),
+        ring(0.035, 0.085, 0.056, dy=-0.002),
+        ring(0.100, 0.07, 0.05, pole=True),
+    ]),
+    ("lower_torso", "pelvis", LUMBAR, THORAX, FWD, [
+        ring(-0.045, 0.07, 0.05, pole=True),
+        ring(-0.020, 0.087, 0.057),
+        ring(0.005, 0.082, 0.054),
+        ring(0.030, 0.081, 0.055, dy=0.002),
+        ring(0.055, 0.087, 0.058, dy=0.004),
+        ring(0.078, 0.093, 0.061, dy=0.005),
+    ]),
+    ("upper_torso", "lower_torso", THORAX, NECK, FWD, [
+        ring(0.022, 0.098, 0.064, dy=0.006, squash=(1.1, 1.0)),
+        ring(0.045, 0.101, 0.063, dy=0.006, squash=(1.1, 1.0)),
+        ring(0.065, 0.102, 0.058, dy=0.002),
+        ring(0.083, 0.094, 0.050),
+        ring(0.099, 0.068, 0.040),
+        ring(0.112, 0.05, 0.03, pole=True),
+    ]),
+    ("neck", "upper_torso", NECK, SKULL, FWD, [
+        ring(-0.020, 0.03, 0.03, pole=True),
+        ring(-0.008, 0.036, 0.034),
+        ring(0.010, 0.031, 0.031),
+        ring(0.025, 0.030, 0.030),
+        ring(0.038, 0.031, 0.032, dy=0.002),
+        ring(0.045, 0.034, 0.036, dy=0.004),
+    ]),
+    ("head", "neck", SKULL, [0, 0.005, HEAD_TOP], FWD, [
+        ring(0.000, 0.040, 0.050, dy=0.010),
+        ring(0.025, 0.046, 0.058, dy=0.012),
+        ring(0.060, 0.048, 0.060, dy=0.006),
+        ring(0.095, 0.045, 0.056, dy=0.000),
+        ring(0.115, 0.032, 0.042, dy=-0.002),
+        ring(0.125, 0.03, 0.03, pole=True),
+    ]),
+    ("right_clavicle", "upper_torso", R_STERNUM, R_SHOULDER, UP, [
+        ring(0.000, 0.03, 0.03, pole=True),
+        ring(0.020, 0.030, 0.028),
+        ring(0.050, 0.036, 0.032),
+        ring(0.075, 0.040, 0.036),
+        ring(0.095, 0.042, 0.038, tilt=-20),
+        ring(0.112, 0.042, 0.037, tilt=-40),
+    ]),
+    ("right_upper_arm", "right_clavicle", R_SHOULDER, R_ELBOW, FWD, [
+        ring(0.010, 0.040, 0.042, tilt=0),
+        ring(0.040, 0.036, 0.036),
+        ring(0.080, 0.032, 0.032),
+        ring(0.120, 0.030, 0.030),
+        ring(0.160, 0.026, 0.027),
+        ring(0.186, 0.024, 0.025),
+    ]),
+    ("right_forearm", "right_upper_arm", R_ELBOW, R_WRIST, FWD, [
+        ring(0.020, 0.026, 0.025),
+        ring(0.045, 0.028, 0.024),
+        ring(0.075, 0.025, 0.021),
+        ring(0.105, 0.021, 0.017),
+        ring(0.130, 0.019, 0.014),
+        ring(0.146, 0.018, 0.012),
+    ]),
+    ("right_hand", "right_forearm", R_WRIST, None, FWD, [
+        ring(0.015, 0.023, 0.012),
+        ring(0.040, 0.026, 0.013),
+        ring(0.065, 0.025, 0.011),
+        ring(0.085, 0.021, 0.009),
+        ring(0.100, 0.014, 0.008),
+        ring(0.108, 0.01, 0.01, pole=True),
+    ]),
+    ("right_hip", "pelvis", ROOT, R_HIP, [1, 0, 0], [
+        ring(0.005, 0.03, 0.03, pole=True),
+        ring(0.020, 0.025, 0.025),
+        ring(0.035, 0.030, 0.030),
+        ring(0.050, 0.036, 0.036, tilt=HIP_TILT * 0.3),
+        ring(0.062, 0.043, 0.043, tilt=HIP_TILT * 0.6),
+        ring(0.074, 0.050, 0.052, tilt=HIP_TILT),
+    ]),
+    ("right_thigh", "right_hip", R_HIP, R_KNEE, FWD, [
+        ring(0.035, 0.055, 0.057),
+        ring(0.070, 0.050, 0.053),
+        ring(0.120, 0.045, 0.047),
+        ring(0.170, 0.040, 0.041),
+        ring(0.210, 0.035, 0.035),
+        ring(0.240, 0.032, 0.033),
+    ]),
+    ("right_shank", "right_thigh", R_KNEE, R_ANKLE, FWD, [
+        ring(0.020, 0.032, 0.033),
+        ring(0.060, 0.034, 0.036, dy=-0.005, squash=(0.8, 1.2)),
+        ring(0.100, 0.032, 0.034, dy=-0.005, squash=(0.8, 1.2)),
+        ring(0.150, 0.025, 0.026, dy=-0.002),
+        ring(0.195, 0.020, 0.021),
+        ring(0.225, 0.019, 0.020),
+    ]),
+    ("right_foot", "right_shank", R_ANKLE, R_TOE, UP, [
+        ring(-0.025, 0.024, 0.024, dy=-0.020, tilt=-45),
+        ring(0.005, 0.026, 0.024, dy=-0.016),
+        ring(0.045, 0.028, 0.017, dy=-0.008),
+        ring(0.080, 0.029, 0.012, dy=-0.004),
+        ring(0.105, 0.026, 0.009, dy=-0.001),
+        ring(0.118, 0.01, 0.01, pole=True),
+    ]),
+]
+
+LIMITS = {  # degrees; rx flexion (+ bends the limb toward its front, see docs), ry lateral, rz twist
+    "lower_torso": {"rx": [-30, 40], "ry": [-30, 30], "rz": [-40, 40]},
+    "upper_torso": {"rx": [-20, 30], "ry": [-20, 20], "rz": [-30, 30]},
+    "neck": {"rx": [-50, 60], "ry": [-40, 40], "rz": [-70, 70]},
+    "head": {"rx": [-30, 30], "ry": [-20, 20], "rz": [-20, 20]},
+    "right_clavicle": {"rx": [-20, 20], "ry": [-20, 20], "rz": [-10, 10]},
+    "right_upper_arm": {"rx": [-180, 60], "ry": [-180, 30], "rz": [-90, 90]},
+    "right_forearm": {"rx": [-150, 0], "ry": [0, 0], "rz": [-90, 90]},
+    "right_hand": {"rx": [-70, 80], "ry": [-30, 20], "rz": [0, 0]},
+    "right_hip": {"rx": [0, 0], "ry": [0, 0], "rz": [0, 0]},
+    "right_thigh": {"rx": [-30, 120], "ry": [-45, 30], "rz": [-45, 45]},
+    "right_shank": {"rx": [-160, 0], "ry": [0, 0], "rz": [-30, 30]},
+    "right_foot": {"rx": [-30, 50], "ry": [-20, 20], "rz": [-30, 30]},
+}
+
+
+def mirror_point(p):
+    return [-p[0], p[1], p[2]]
+
+
+def build():
+    frames, info = {}, {}
+    out = []
+    side_specs = []
+    for name, parent, prox, dist, yhint, rings in segments:
+        side_specs.append((name, parent, prox, dist, yhint, rings, False))
+        if name.startswith("right_"):
+            lname = "left_" + name[len("right_"):]
+            lparent = parent.replace("right_", "left_") if parent else parent
+            side_specs.append((lname, lparent, mirror_point(prox),
+                               mirror_point(dist) if dist else None, mirror_point(yhint), None, name))
+    # Segments without an explicit distal joint continue their parent's direction.
+    for name, parent, prox, dist, yhint, rings, mirror in side_specs:
+        if dist is None:
+            pz = frames[parent][2]
+            length = rings[-1]["tz"] / H if rings else 0.1
+            if mirror:
+                src = next(s for s in segments if s[0] == mirror)
+                length = src[5][-1]["tz"] / H
+            dist = add(prox, mul(pz, length))
+        d = sub(dist, prox)
+        length = norm(d)
+        f = frame(d, yhint)
+        frames[name] = f
+        info[name] = (prox, length)
+        seg = {"name": name, "parent": parent, "length": round(length * H, 6)}
+        if parent is None:
+            root = {"position": [round(c * H, 6) for c in prox], "rotation_deg": angles(mat(f))}
+            seg["rest_offset"] = [0, 0, 0]
+            seg["rest_rotation_deg"] = [0, 0, 0]
+        else:
+            pf = frames[parent]
+            pprox, plen = info[parent]
+            pdist = add(pprox, mul(pf[2], plen))
+            offset = matvec(transpose(mat(pf)), sub(prox, pdist))
+            seg["rest_offset"] = [round(c * H, 6) for c in offset]
+            seg["rest_rotation_deg"] = angles(matmul(transpose(mat(pf)), mat(f)))
+        seg["pose_deg"] = [0, 0, 0]
+        lim_key = name.replace("left_", "right_")
+        if lim_key in LIMITS:
+            lim = LIMITS[lim_key]
+            if mirror:  # a mirrored joint turns the other way about y and z
+                lim = {k: ([-v[1], -v[0]] if k in ("ry", "rz") else v) for k, v in lim.items()}
+            seg["limits_deg"] = lim
+        if mirror:
+            seg["mirror_of"] = mirror
+        else:
+            seg["rings"] = rings
+        out.append(seg)
+    model = {
+        "format": "human-model",
+        "version": 1,
+        "name": "default figure",
+        "units": "m",
+        "notes": [
+            "The segments of thesis figure 3-2, 6 rings of 6 points each (thesis 3.3).",
+            "Joint heights from Winter, Biomechanics and Motor Control of Human Movement, 4th ed., "
+            "figure 4.1, for a stature of 1.75 m; girths chosen by eye.",
+            "Generated by data/make_default_figure.py.",
+        ],
+        "tension": 0.5,
+        "root": root,
+        "segments": out,
+    }
+    return model
+
+
+if __name__ == "__main__":
+    here = os.path.dirname(os.path.abspath(__file__))
+    text = json.dumps(build(), indent=1)
+    # Keep number lists, and lists of number pairs, on one line each.
+    text = re.sub(r"\[\s+([-0-9.e,\s]+?)\s+\]", lambda m: "[" + " ".join(m.group(1).split()) + "]", text)
+    text = re.sub(r"\[\s+((?:\[[^\[\]]*\],?\s*)+)\]", lambda m: "[" + " ".join(m.group(1).split()) + "]", text)
+    with open(os.path.join(here, "default.json"), "w") as f:
+        f.write(text + "\n")

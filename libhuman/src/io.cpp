@@ -1,0 +1,400 @@
+#include "human/io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "json.h"
+
+namespace human {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+constexpr int kFormatVersion = 1;
+constexpr size_t kMaxFileBytes = 64u << 20;
+constexpr size_t kMaxSegments = 1000, kMaxRings = 1000, kMaxPoints = 1000;
+
+using json::Value;
+using Type = json::Value::Type;
+
+class Reader {
+ public:
+  explicit Reader(const std::string& name) : name_(name) {}
+
+  [[noreturn]] void fail(const Value& v, const std::string& what) const {
+    throw ParseError(place(v) + what);
+  }
+  std::string place(const Value& v) const {
+    return name_ + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) + ": ";
+  }
+
+  void expectType(const Value& v, Type t, const std::string& what) const {
+    if (v.type != t) {
+      fail(v, what + " must be " + json::typeName(t) + ", not " + json::typeName(v.type));
+    }
+  }
+  void allowOnly(const Value& obj, std::initializer_list<const char*> keys,
+                 const std::string& what) const {
+    for (size_t i = 0; i < obj.members.size(); ++i) {
+      bool ok = false;
+      for (const char* k : keys) ok = ok || obj.members[i].first == k;
+      if (!ok) {
+        std::string list;
+        for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
+        throw ParseError(name_ + ":" + std::to_string(obj.keyPlaces[i].first) + ":" +
+                         std::to_string(obj.keyPlaces[i].second) + ": unknown member \"" +
+                         obj.members[i].first + "\" in " + what + " (known: " + list + ")");
+      }
+    }
+  }
+  const Value& require(const Value& obj, const char* key, const std::string& what) const {
+    const Value* v = obj.find(key);
+    if (!v) fail(obj, what + " needs the member \"" + key + "\"");
+    return *v;
+  }
+  double number(const Value& v, const std::string& what) const {
+    expectType(v, Type::Number, what);
+    return v.number;
+  }
+  double numberOr(const Value& obj, const char* key, double fallback,
+                  const std::string& what) const {
+    const Value* v = obj.find(key);
+    return v ? number(*v, what + " \"" + key + "\"") : fallback;
+  }
+  Eigen::Vector3d vec3(const Value& v, const std::string& what) const {
+    expectType(v, Type::Array, what);
+    if (v.items.size() != 3) {
+      fail(v, what + " must have 3 numbers, not " + std::to_string(v.items.size()));
+    }
+    return {number(v.items[0], what), number(v.items[1], what), number(v.items[2], what)};
+  }
+  Eigen::Vector3d vec3Or(const Value& obj, const char* key, const std::string& what) const {
+    const Value* v = obj.find(key);
+    return v ? vec3(*v, what + " \"" + key + "\"") : Eigen::Vector3d::Zero();
+  }
+
+ private:
+  const std::string& name_;
+};
+
+Ring readRing(const Reader& rd, const Value& v, const std::string& what) {
+  rd.expectType(v, Type::Object, what);
+  rd.allowOnly(v, {"tz", "tilt_deg", "twist_deg", "sx", "sy", "points"}, what);
+  Ring r;
+  r.tz = rd.numberOr(v, "tz", 0, what);
+  r.tilt = rd.numberOr(v, "tilt_deg", 0, what) * kDeg;
+  r.twist = rd.numberOr(v, "twist_deg", 0, what) * kDeg;
+  r.sx = rd.numberOr(v, "sx", 1, what);
+  r.sy = rd.numberOr(v, "sy", 1, what);
+  if (r.sx < 0) rd.fail(*v.find("sx"), what + " \"sx\" must not be negative");
+  if (r.sy < 0) rd.fail(*v.find("sy"), what + " \"sy\" must not be negative");
+  const Value& pts = rd.require(v, "points", what);
+  rd.expectType(pts, Type::Array, what + " \"points\"");
+  if (pts.items.size() < 4) {
+    rd.fail(pts,
+            what + " has " + std::to_string(pts.items.size()) + " points; a ring needs at least 4");
+  }
+  if (pts.items.size() > kMaxPoints) {
+    rd.fail(pts, what + " has more than " + std::to_string(kMaxPoints) + " points");
+  }
+  for (size_t j = 0; j < pts.items.size(); ++j) {
+    const Value& p = pts.items[j];
+    const std::string pw = what + " point " + std::to_string(j);
+    rd.expectType(p, Type::Array, pw);
+    if (p.items.size() != 2) rd.fail(p, pw + " must be [x, y]");
+    r.points.emplace_back(rd.number(p.items[0], pw), rd.number(p.items[1], pw));
+  }
+  return r;
+}
+
+}  // namespace
+
+Body parseBody(const std::string& text, const std::string& name,
+               std::vector<std::string>* warnings) {
+  const Reader rd(name);
+  const Value doc = json::parse(text, name);
+  rd.expectType(doc, Type::Object, "the model file");
+  rd.allowOnly(doc, {"format", "version", "name", "units", "notes", "tension", "root", "segments"},
+               "the model file");
+  const Value& format = rd.require(doc, "format", "the model file");
+  if (format.type != Type::String || format.string != "human-model") {
+    rd.fail(format, "\"format\" must be \"human-model\"");
+  }
+  const Value& version = rd.require(doc, "version", "the model file");
+  if (version.type != Type::Number || version.number != kFormatVersion) {
+    rd.fail(version, "this program reads model format version " + std::to_string(kFormatVersion));
+  }
+  Body body;
+  if (const Value* n = doc.find("name")) {
+    rd.expectType(*n, Type::String, "\"name\"");
+    body.name = n->string;
+  }
+  body.tension = rd.numberOr(doc, "tension", 0.5, "the model's");
+  if (body.tension <= 0) rd.fail(*doc.find("tension"), "\"tension\" must be positive");
+  if (const Value* root = doc.find("root")) {
+    rd.expectType(*root, Type::Object, "\"root\"");
+    rd.allowOnly(*root, {"position", "rotation_deg"}, "\"root\"");
+    body.root = Eigen::Isometry3d::Identity();
+    body.root.translate(rd.vec3Or(*root, "position", "the root"));
+    body.root.rotate(jointRotation(rd.vec3Or(*root, "rotation_deg", "the root") * kDeg));
+  }
+  const Value& segs = rd.require(doc, "segments", "the model file");
+  rd.expectType(segs, Type::Array, "\"segments\"");
+  if (segs.items.empty()) rd.fail(segs, "the model has no segments");
+  if (segs.items.size() > kMaxSegments) {
+    rd.fail(segs, "more than " + std::to_string(kMaxSegments) + " segments");
+  }
+  std::vector<const Value*> places;
+  std::vector<std::pair<int, const Value*>> mirrors;
+  std::vector<const Value*> poseValues;
+  for (size_t i = 0; i < segs.items.size(); ++i) {
+    const Value& v = segs.items[i];
+    std::string what = "segment " + std::to_string(i);
+    rd.expectType(v, Type::Object, what);
+    rd.allowOnly(v,
+                 {"name", "parent", "length", "rest_offset", "rest_rotation_deg", "pose_deg",
+                  "limits_deg", "mirror_of", "rings"},
+                 what);
+    Segment s;
+    const Value& nm = rd.require(v, "name", what);
+    rd.expectType(nm, Type::String, what + " \"name\"");
+    if (nm.string.empty()) rd.fail(nm, what + " has an empty name");
+    s.name = nm.string;
+    if (body.find(s.name) >= 0) rd.fail(nm, "the segment name '" + s.name + "' is used twice");
+    what = "segment '" + s.name + "'";
+    const Value& parent = rd.require(v, "parent", what);
+    if (parent.type == Type::String) {
+      s.parent = body.find(parent.string);
+      if (s.parent < 0) {
+        rd.fail(parent, what + ": its parent '" + parent.string +
+                            "' is not defined before it (parents come first; no cycles)");
+      }
+    } else if (parent.type != Type::Null) {
+      rd.fail(parent, what + " \"parent\" must be a segment name or null");
+    } else if (i != 0) {
+      rd.fail(parent, what + ": only the first segment may be the root (parent null)");
+    }
+    if (i == 0 && s.parent >= 0) rd.fail(parent, "the first segment must be the root");
+    s.length = rd.number(rd.require(v, "length", what), what + " \"length\"");
+    if (s.length < 0) rd.fail(*v.find("length"), what + " has a negative length");
+    s.restOffset = rd.vec3Or(v, "rest_offset", what);
+    s.restRotation = rd.vec3Or(v, "rest_rotation_deg", what) * kDeg;
+    s.pose = rd.vec3Or(v, "pose_deg", what) * kDeg;
+    poseValues.push_back(v.find("pose_deg"));
+    if (const Value* lim = v.find("limits_deg")) {
+      rd.expectType(*lim, Type::Object, what + " \"limits_deg\"");
+      rd.allowOnly(*lim, {"rx", "ry", "rz"}, what + " \"limits_deg\"");
+      static const char* axes[] = {"rx", "ry", "rz"};
+      for (int a = 0; a < 3; ++a) {
+        const Value* l = lim->find(axes[a]);
+        if (!l) continue;
+        const std::string lw = what + " limit " + axes[a];
+        rd.expectType(*l, Type::Array, lw);
+        if (l->items.size() != 2) rd.fail(*l, lw + " must be [min, max]");
+        const double lo = rd.number(l->items[0], lw), hi = rd.number(l->items[1], lw);
+        if (lo > hi) rd.fail(*l, lw + " has min greater than max");
+        s.limits[a] = std::make_pair(lo * kDeg, hi * kDeg);
+      }
+    }
+    if (const Value* m = v.find("mirror_of")) {
+      rd.expectType(*m, Type::String, what + " \"mirror_of\"");
+      mirrors.emplace_back(static_cast<int>(i), m);
+      if (v.find("rings")) {
+        rd.fail(*v.find("rings"), what +
+                                      " mirrors another segment, so it takes its rings from "
+                                      "there and must not list its own");
+      }
+    } else if (const Value* rings = v.find("rings")) {
+      rd.expectType(*rings, Type::Array, what + " \"rings\"");
+      if (rings->items.size() > kMaxRings) {
+        rd.fail(*rings, what + " has more than " + std::to_string(kMaxRings) + " rings");
+      }
+      for (size_t r = 0; r < rings->items.size(); ++r) {
+        s.rings.push_back(readRing(rd, rings->items[r], what + " ring " + std::to_string(r)));
+      }
+    }
+    places.push_back(&v);
+    body.addSegment(std::move(s));
+  }
+  for (const auto& [i, m] : mirrors) {
+    const int src = body.find(m->string);
+    if (src < 0)
+      rd.fail(*m, "segment '" + body.segment(i).name + "' mirrors '" + m->string +
+                      "', which is not in the model");
+    body.segment(i).mirrorOf = src;
+  }
+  try {
+    for (const auto& [i, m] : mirrors) {
+      const int src = body.segment(i).mirrorOf;
+      if (src == i || body.segment(src).mirrorOf >= 0) {
+        rd.fail(*m, "segment '" + body.segment(i).name +
+                        "' must mirror a segment that is not itself a mirror");
+      }
+    }
+    body.syncMirrors();
+    body.validate();
+  } catch (const ModelError& e) {
+    const Value& at = e.segment() >= 0 ? *places[e.segment()] : doc;
+    throw ParseError(rd.place(at) + e.what());
+  }
+  // Joint limits hold for the posture in the file as for any other: clamp and report.
+  for (int i = 0; i < body.size(); ++i) {
+    const ClampReport rep = body.setPose(i, body.segment(i).pose);
+    for (const auto& item : rep.items) {
+      static const char* axes[] = {"rx", "ry", "rz"};
+      if (warnings) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s %s of '%s' clamped from %g to %g degrees (its limit)",
+                      rd.place(poseValues[i] ? *poseValues[i] : *places[i]).c_str(),
+                      axes[item.axis], body.segment(i).name.c_str(), item.requested / kDeg,
+                      item.applied / kDeg);
+        warnings->push_back(buf);
+      }
+    }
+  }
+  return body;
+}
+
+Body loadBody(const std::string& path, std::vector<std::string>* warnings) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path + ":1:1: cannot open the file: " + std::strerror(errno));
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw ParseError(path + ":1:1: is a directory, not a model file");
+  }
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) {
+      throw ParseError(path + ":1:1: the file is larger than 64 MiB; not a model file");
+    }
+  }
+  return parseBody(text, path, warnings);
+}
+
+namespace {
+
+std::string num(double d) {
+  if (d == 0) return "0";  // also turns -0 into 0
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", d);
+  // Prefer the shortest form that reads back exactly.
+  for (int prec = 6; prec < 17; ++prec) {
+    char shorter[32];
+    std::snprintf(shorter, sizeof shorter, "%.*g", prec, d);
+    if (std::strtod(shorter, nullptr) == d) return shorter;
+  }
+  return buf;
+}
+
+std::string vec(const Eigen::Vector3d& v, double scale = 1) {
+  return "[" + num(v.x() * scale) + ", " + num(v.y() * scale) + ", " + num(v.z() * scale) + "]";
+}
+
+}  // namespace
+
+std::string formatBody(const Body& body) {
+  std::ostringstream o;
+  o << "{\n  \"format\": \"human-model\",\n  \"version\": " << kFormatVersion << ",\n";
+  o << "  \"name\": " << json::quote(body.name) << ",\n";
+  o << "  \"units\": \"m\",\n";
+  o << "  \"tension\": " << num(body.tension) << ",\n";
+  // The root rotation is stored as angles; recover them from the matrix R_y R_x R_z.
+  const Eigen::Matrix3d r = body.root.linear();
+  const double rx = std::asin(std::clamp(-r(1, 2), -1.0, 1.0));
+  const double ry = std::atan2(r(0, 2), r(2, 2));
+  const double rz = std::atan2(r(1, 0), r(1, 1));
+  o << "  \"root\": {\"position\": " << vec(body.root.translation())
+    << ", \"rotation_deg\": " << vec(Eigen::Vector3d(rx, ry, rz), 1 / kDeg) << "},\n";
+  o << "  \"segments\": [";
+  for (int i = 0; i < body.size(); ++i) {
+    const Segment& s = body.segment(i);
+    o << (i ? ",\n" : "\n") << "    {\n      \"name\": " << json::quote(s.name) << ",\n";
+    o << "      \"parent\": "
+      << (s.parent < 0 ? std::string("null") : json::quote(body.segment(s.parent).name)) << ",\n";
+    o << "      \"length\": " << num(s.length) << ",\n";
+    o << "      \"rest_offset\": " << vec(s.restOffset) << ",\n";
+    o << "      \"rest_rotation_deg\": " << vec(s.restRotation, 1 / kDeg) << ",\n";
+    o << "      \"pose_deg\": " << vec(s.pose, 1 / kDeg);
+    bool anyLimit = false;
+    static const char* axes[] = {"rx", "ry", "rz"};
+    for (int a = 0; a < 3; ++a) {
+      if (!s.limits[a]) continue;
+      o << (anyLimit ? ", " : ",\n      \"limits_deg\": {") << "\"" << axes[a] << "\": ["
+        << num(s.limits[a]->first / kDeg) << ", " << num(s.limits[a]->second / kDeg) << "]";
+      anyLimit = true;
+    }
+    if (anyLimit) o << "}";
+    if (s.mirrorOf >= 0) {
+      o << ",\n      \"mirror_of\": " << json::quote(body.segment(s.mirrorOf).name) << "\n    }";
+      continue;
+    }
+    o << ",\n      \"rings\": [";
+    for (size_t k = 0; k < s.rings.size(); ++k) {
+      const Ring& g = s.rings[k];
+      o << (k ? ",\n" : "\n") << "        {\"tz\": " << num(g.tz)
+        << ", \"tilt_deg\": " << num(g.tilt / kDeg) << ", \"twist_deg\": " << num(g.twist / kDeg)
+        << ", \"sx\": " << num(g.sx) << ", \"sy\": " << num(g.sy) << ",\n         \"points\": [";
+      for (size_t j = 0; j < g.points.size(); ++j) {
+        o << (j ? ", " : "") << "[" << num(g.points[j].x()) << ", " << num(g.points[j].y()) << "]";
+      }
+      o << "]}";
+    }
+    o << "\n      ]\n    }";
+  }
+  o << "\n  ]\n}\n";
+  return o.str();
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  auto failed = [&](const char* what, int e) {
+    ::unlink(tmp.c_str());
+    return std::runtime_error(std::string("cannot ") + what + " " + path + ": " + std::strerror(e));
+  };
+  ::unlink(tmp.c_str());  // a stale temporary file of an earlier process with this pid
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw failed("write", errno);
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t k = ::write(fd, text.data() + done, text.size() - done);
+    if (k < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      throw failed("write", e);
+    }
+    done += static_cast<size_t>(k);
+  }
+  if (::fsync(fd) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw failed("flush", e);
+  }
+  if (::close(fd) != 0) throw failed("flush", errno);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) throw failed("replace", errno);
+  // Make the rename itself durable.
+  const size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+void saveBody(const Body& body, const std::string& path) {
+  writeFileAtomically(path, formatBody(body));
+}
+
+}  // namespace human

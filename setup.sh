@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# One command from a bare Debian 12 machine: install what is missing, build (Release), then
+#   ./setup.sh        render the bundled default figure's four views and say where the PNG is
+#   ./setup.sh test   run every test (ctest)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(cmake g++ make pkg-config libvtk9-dev libeigen3-dev libgtest-dev libgmock-dev
+          libbenchmark-dev libcli11-dev nlohmann-json3-dev xvfb xauth libgl1-mesa-dri)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+build=${BUILD_DIR:-build}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j"$(nproc)"
+
+case "${1:-run}" in
+  test)
+    ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
+    ;;
+  run)
+    mkdir -p out
+    "$build/bin/human" render data/default.json -o out/default_four.png --view four --size 1280x800
+    "$build/bin/human" info data/default.json
+    echo "setup: the default figure's four views are in $(pwd)/out/default_four.png"
+    ;;
+  *)
+    echo "usage: ./setup.sh [test]" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,94 @@
+# Regression tests of the `human` executable: rendered images against baselines, the private
+# X server, and the exit codes. The rendering tests unset DISPLAY so that human renders with
+# its own Xvfb and Mesa's llvmpipe: the same pixels on every machine that runs them.
+if(NOT TARGET human)
+  return()
+endif()
+
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel ImagingCore IOImage)
+find_package(CLI11 REQUIRED CONFIG)
+
+add_executable(human_image_compare image_compare.cpp)
+target_link_libraries(human_image_compare PRIVATE VTK::CommonCore VTK::CommonDataModel
+                                                  VTK::ImagingCore VTK::IOImage CLI11::CLI11)
+vtk_module_autoinit(TARGETS human_image_compare
+                    MODULES VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage)
+
+# Unit checks of the widgets that need no X server (nothing is rendered).
+find_package(GTest REQUIRED)
+add_executable(human_widgets_tests widgets_test.cpp)
+target_link_libraries(human_widgets_tests PRIVATE human_widgets GTest::gtest GTest::gtest_main)
+target_compile_definitions(human_widgets_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
+include(GoogleTest)
+gtest_discover_tests(human_widgets_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "regression;widgets")
+
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+
+add_test(NAME render_default_four
+  COMMAND bash ${here}/render_compare.sh
+    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
+    ${HUMAN_DATA_DIR}/default.json ${out}/default_four.png ${here}/baselines/default_four.png
+    --view four --size 1280x800)
+
+add_test(NAME render_no_display_no_stray_xvfb
+  COMMAND bash ${here}/no_stray_xvfb.sh
+    $<TARGET_FILE:human> ${HUMAN_DATA_DIR}/default.json ${out}/no_display 640x400)
+
+add_test(NAME render_sigterm_stops_xvfb
+  COMMAND bash ${here}/signal_stops_xvfb.sh
+    $<TARGET_FILE:human> ${HUMAN_DATA_DIR}/default.json ${out}/sigterm TERM)
+
+add_test(NAME render_sigint_stops_xvfb
+  COMMAND bash ${here}/signal_stops_xvfb.sh
+    $<TARGET_FILE:human> ${HUMAN_DATA_DIR}/default.json ${out}/sigint INT)
+
+add_test(NAME render_sigkill_xvfb_dies_with_human
+  COMMAND bash ${here}/signal_stops_xvfb.sh
+    $<TARGET_FILE:human> ${HUMAN_DATA_DIR}/default.json ${out}/sigkill KILL)
+
+add_test(NAME render_unwritable_output_exits_2_and_stops_xvfb
+  COMMAND bash ${here}/output_error_stops_xvfb.sh
+    $<TARGET_FILE:human> ${HUMAN_DATA_DIR}/default.json ${out}/output_error)
+
+add_test(NAME info_bad_file_exits_2_naming_it
+  COMMAND bash ${here}/expect_exit.sh 2 "truncated\\.json" --
+    $<TARGET_FILE:human> info ${here}/data/truncated.json)
+
+add_test(NAME info_missing_file_exits_2_naming_it
+  COMMAND bash ${here}/expect_exit.sh 2 "no_such_model\\.json" --
+    $<TARGET_FILE:human> info ${here}/data/no_such_model.json)
+
+add_test(NAME render_bad_file_exits_2_without_xvfb
+  COMMAND bash ${here}/expect_exit.sh 2 "truncated\\.json" --not "started Xvfb" --
+    env -u DISPLAY $<TARGET_FILE:human> --verbose render ${here}/data/truncated.json
+    -o ${out}/never.png)
+
+add_test(NAME render_without_xvfb_installed_exits_3
+  COMMAND bash ${here}/expect_exit.sh 3 "Xvfb is not installed" --
+    env -u DISPLAY PATH=/nonexistent $<TARGET_FILE:human> render ${HUMAN_DATA_DIR}/default.json
+    -o ${out}/never.png)
+
+add_test(NAME render_bad_size_exits_2
+  COMMAND bash ${here}/expect_exit.sh 2 "size" --
+    $<TARGET_FILE:human> render ${HUMAN_DATA_DIR}/default.json -o ${out}/never.png --size 12by7)
+
+add_test(NAME info_default_json
+  COMMAND bash ${here}/expect_exit.sh 0 "\"triangles\": [1-9]" --
+    $<TARGET_FILE:human> info --json ${HUMAN_DATA_DIR}/default.json)
+
+add_test(NAME version_names_vtk
+  COMMAND bash ${here}/expect_exit.sh 0 "^human [0-9.]+ \\(VTK 9\\.[0-9.]+\\)" --
+    $<TARGET_FILE:human> --version)
+
+set_tests_properties(
+  render_default_four render_no_display_no_stray_xvfb render_sigterm_stops_xvfb
+  render_sigint_stops_xvfb render_sigkill_xvfb_dies_with_human render_unwritable_output_exits_2_and_stops_xvfb
+  PROPERTIES TIMEOUT 180 LABELS "regression;render")
+set_tests_properties(
+  info_bad_file_exits_2_naming_it info_missing_file_exits_2_naming_it
+  render_bad_file_exits_2_without_xvfb render_without_xvfb_installed_exits_3
+  render_bad_size_exits_2 info_default_json
+  version_names_vtk
+  PROPERTIES TIMEOUT 60 LABELS "regression;cli")

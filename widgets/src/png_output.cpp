@@ -1,0 +1,37 @@
+#include "human/widgets/png_output.h"
+
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "human/io.h"
+
+namespace human::widgets {
+
+void writePng(vtkRenderWindow* window, const std::string& path) {
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();  // offscreen: the frame is in the back buffer
+  grab->Update();
+
+  // Encode in memory, then let libhuman's atomic writer put the bytes in place.
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputConnection(grab->GetOutputPort());
+  png->WriteToMemoryOn();
+  png->Write();
+  vtkUnsignedCharArray* bytes = png->GetResult();
+  if (!bytes || bytes->GetNumberOfValues() == 0) {
+    throw OutputError("cannot encode the image for " + path);
+  }
+  try {
+    human::writeFileAtomically(path,
+                               std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                           static_cast<size_t>(bytes->GetNumberOfValues())));
+  } catch (const std::exception& e) {
+    throw OutputError(e.what());
+  }
+}
+
+}  // namespace human::widgets
