@@ -107,15 +107,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
-      const std::string name = r.benchmark_name();
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
-      std::string key = name.substr(0, name.find('/'));
-      const auto slash = name.find('/');
-      if (slash != std::string::npos && name.find("Incremental") == 0) {
-        key += "/" + name.substr(slash + 1, name.find('/', slash + 1) - slash - 1);
+      std::string name = r.benchmark_name();
+      if (r.run_type == Run::RT_Aggregate) {
+        if (r.aggregate_name != "median") continue;
+        name = name.substr(0, name.size() - std::string("_median").size());
       }
-      if (r.run_type == Run::RT_Aggregate || !times.count(key)) {
-        times[key] = r.GetAdjustedRealTime();
+      // With repetitions the median wins over the single runs.
+      if (r.run_type == Run::RT_Aggregate || !times.count(name)) {
+        times[name] = r.GetAdjustedRealTime();
       }
     }
   }
@@ -129,7 +128,7 @@ int main(int argc, char** argv) {
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto& t = reporter.times;
-  const auto full = t.find("FullTessellation");
+  const auto full = t.find("FullTessellation/9");
   if (full != t.end()) {
     std::printf("\nRatios (same process; medians when --benchmark_repetitions is given):\n");
     const auto ref = t.find("ReferencePerVertexEvaluation");
