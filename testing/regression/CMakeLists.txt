@@ -78,6 +78,12 @@ add_test(NAME info_default_json
   COMMAND bash ${here}/expect_exit.sh 0 "\"triangles\": [1-9]" --
     $<TARGET_FILE:human> info --json ${HUMAN_DATA_DIR}/default.json)
 
+# A capsule of radius 0.1 and cylinder height 0.5: volume pi r^2 h + 4/3 pi r^3, area
+# 2 pi r h + 4 pi r^2, computed independently of the mesh.
+add_test(NAME info_capsule_volume_and_area_match_the_formula
+  COMMAND bash ${here}/info_matches_formula.sh $<TARGET_FILE:human> ${here}/data/capsule.json
+    0.01989675 0.43982297 0.005)
+
 add_test(NAME version_names_vtk
   COMMAND bash ${here}/expect_exit.sh 0 "^human [0-9.]+ \\(VTK 9\\.[0-9.]+\\)" --
     $<TARGET_FILE:human> --version)
