@@ -4,6 +4,7 @@ add_library(human_core
   src/json.cpp
   src/io.cpp
   src/mesh.cpp
+  src/shapes.cpp
   src/tessellate.cpp
 )
 target_include_directories(human_core

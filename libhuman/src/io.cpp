@@ -1,7 +1,6 @@
 #include "human/io.h"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,112 +8,21 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
-#include "json.h"
+#include "json_reader.h"
 
 namespace human {
 
-namespace {
-
-constexpr double kDeg = M_PI / 180;
-constexpr int kFormatVersion = 1;
-constexpr size_t kMaxFileBytes = 64u << 20;
-constexpr size_t kMaxSegments = 1000, kMaxRings = 1000, kMaxPoints = 1000;
-
+using json::kDeg;
+using json::Reader;
 using json::Value;
 using Type = json::Value::Type;
 
-class Reader {
- public:
-  explicit Reader(const std::string& name) : name_(name) {}
+namespace {
 
-  [[noreturn]] void fail(const Value& v, const std::string& what) const {
-    throw ParseError(place(v) + what);
-  }
-  std::string place(const Value& v) const {
-    return name_ + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) + ": ";
-  }
-
-  void expectType(const Value& v, Type t, const std::string& what) const {
-    if (v.type != t) {
-      fail(v, what + " must be " + json::typeName(t) + ", not " + json::typeName(v.type));
-    }
-  }
-  void allowOnly(const Value& obj, std::initializer_list<const char*> keys,
-                 const std::string& what) const {
-    for (size_t i = 0; i < obj.members.size(); ++i) {
-      bool ok = false;
-      for (const char* k : keys) ok = ok || obj.members[i].first == k;
-      if (!ok) {
-        std::string list;
-        for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
-        throw ParseError(name_ + ":" + std::to_string(obj.keyPlaces[i].first) + ":" +
-                         std::to_string(obj.keyPlaces[i].second) + ": unknown member \"" +
-                         obj.members[i].first + "\" in " + what + " (known: " + list + ")");
-      }
-    }
-  }
-  const Value& require(const Value& obj, const char* key, const std::string& what) const {
-    const Value* v = obj.find(key);
-    if (!v) fail(obj, what + " needs the member \"" + key + "\"");
-    return *v;
-  }
-  double number(const Value& v, const std::string& what) const {
-    expectType(v, Type::Number, what);
-    return v.number;
-  }
-  double numberOr(const Value& obj, const char* key, double fallback,
-                  const std::string& what) const {
-    const Value* v = obj.find(key);
-    return v ? number(*v, what + " \"" + key + "\"") : fallback;
-  }
-  Eigen::Vector3d vec3(const Value& v, const std::string& what) const {
-    expectType(v, Type::Array, what);
-    if (v.items.size() != 3) {
-      fail(v, what + " must have 3 numbers, not " + std::to_string(v.items.size()));
-    }
-    return {number(v.items[0], what), number(v.items[1], what), number(v.items[2], what)};
-  }
-  Eigen::Vector3d vec3Or(const Value& obj, const char* key, const std::string& what) const {
-    const Value* v = obj.find(key);
-    return v ? vec3(*v, what + " \"" + key + "\"") : Eigen::Vector3d::Zero();
-  }
-
- private:
-  const std::string& name_;
-};
-
-Ring readRing(const Reader& rd, const Value& v, const std::string& what) {
-  rd.expectType(v, Type::Object, what);
-  rd.allowOnly(v, {"tz", "tilt_deg", "twist_deg", "sx", "sy", "points"}, what);
-  Ring r;
-  r.tz = rd.numberOr(v, "tz", 0, what);
-  r.tilt = rd.numberOr(v, "tilt_deg", 0, what) * kDeg;
-  r.twist = rd.numberOr(v, "twist_deg", 0, what) * kDeg;
-  r.sx = rd.numberOr(v, "sx", 1, what);
-  r.sy = rd.numberOr(v, "sy", 1, what);
-  if (r.sx < 0) rd.fail(*v.find("sx"), what + " \"sx\" must not be negative");
-  if (r.sy < 0) rd.fail(*v.find("sy"), what + " \"sy\" must not be negative");
-  const Value& pts = rd.require(v, "points", what);
-  rd.expectType(pts, Type::Array, what + " \"points\"");
-  if (pts.items.size() < 4) {
-    rd.fail(pts,
-            what + " has " + std::to_string(pts.items.size()) + " points; a ring needs at least 4");
-  }
-  if (pts.items.size() > kMaxPoints) {
-    rd.fail(pts, what + " has more than " + std::to_string(kMaxPoints) + " points");
-  }
-  for (size_t j = 0; j < pts.items.size(); ++j) {
-    const Value& p = pts.items[j];
-    const std::string pw = what + " point " + std::to_string(j);
-    rd.expectType(p, Type::Array, pw);
-    if (p.items.size() != 2) rd.fail(p, pw + " must be [x, y]");
-    r.points.emplace_back(rd.number(p.items[0], pw), rd.number(p.items[1], pw));
-  }
-  return r;
-}
+constexpr int kFormatVersion = 1;
+constexpr size_t kMaxSegments = 1000, kMaxRings = 1000;
 
 }  // namespace
 
@@ -265,37 +173,12 @@ Body parseBody(const std::string& text, const std::string& name,
 }
 
 Body loadBody(const std::string& path, std::vector<std::string>* warnings) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path + ":1:1: cannot open the file: " + std::strerror(errno));
-  struct stat st;
-  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw ParseError(path + ":1:1: is a directory, not a model file");
-  }
-  std::string text;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) {
-      throw ParseError(path + ":1:1: the file is larger than 64 MiB; not a model file");
-    }
-  }
-  return parseBody(text, path, warnings);
+  return parseBody(json::readFile(path), path, warnings);
 }
 
 namespace {
 
-std::string num(double d) {
-  if (d == 0) return "0";  // also turns -0 into 0
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", d);
-  // Prefer the shortest form that reads back exactly.
-  for (int prec = 6; prec < 17; ++prec) {
-    char shorter[32];
-    std::snprintf(shorter, sizeof shorter, "%.*g", prec, d);
-    if (std::strtod(shorter, nullptr) == d) return shorter;
-  }
-  return buf;
-}
+std::string num(double d) { return json::formatNumber(d); }
 
 std::string vec(const Eigen::Vector3d& v, double scale = 1) {
   return "[" + num(v.x() * scale) + ", " + num(v.y() * scale) + ", " + num(v.z() * scale) + "]";
@@ -341,14 +224,7 @@ std::string formatBody(const Body& body) {
     }
     o << ",\n      \"rings\": [";
     for (size_t k = 0; k < s.rings.size(); ++k) {
-      const Ring& g = s.rings[k];
-      o << (k ? ",\n" : "\n") << "        {\"tz\": " << num(g.tz)
-        << ", \"tilt_deg\": " << num(g.tilt / kDeg) << ", \"twist_deg\": " << num(g.twist / kDeg)
-        << ", \"sx\": " << num(g.sx) << ", \"sy\": " << num(g.sy) << ",\n         \"points\": [";
-      for (size_t j = 0; j < g.points.size(); ++j) {
-        o << (j ? ", " : "") << "[" << num(g.points[j].x()) << ", " << num(g.points[j].y()) << "]";
-      }
-      o << "]}";
+      o << (k ? ",\n" : "\n") << "        " << json::formatRing(s.rings[k]);
     }
     o << "\n      ]\n    }";
   }

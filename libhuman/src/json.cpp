@@ -1,9 +1,15 @@
 #include "json.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 
 #include "human/io.h"
+#include "json_reader.h"
 
 namespace human::json {
 
@@ -325,6 +331,50 @@ std::string quote(const std::string& s) {
     }
   }
   return out + "\"";
+}
+
+std::string readFile(const std::string& path) {
+  constexpr size_t kMaxFileBytes = 64u << 20;
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw ParseError(path + ":1:1: is a directory, not a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path + ":1:1: cannot open the file: " + std::strerror(errno));
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) {
+      throw ParseError(path + ":1:1: the file is larger than 64 MiB");
+    }
+  }
+  return text;
+}
+
+std::string formatNumber(double d) {
+  if (d == 0) return "0";  // also turns -0 into 0
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", d);
+  // Prefer the shortest form that reads back exactly.
+  for (int prec = 6; prec < 17; ++prec) {
+    char shorter[32];
+    std::snprintf(shorter, sizeof shorter, "%.*g", prec, d);
+    if (std::strtod(shorter, nullptr) == d) return shorter;
+  }
+  return buf;
+}
+
+std::string formatRing(const Ring& g) {
+  std::string o =
+      "{\"tz\": " + formatNumber(g.tz) + ", \"tilt_deg\": " + formatNumber(g.tilt / kDeg) +
+      ", \"twist_deg\": " + formatNumber(g.twist / kDeg) + ", \"sx\": " + formatNumber(g.sx) +
+      ", \"sy\": " + formatNumber(g.sy) + ",\n         \"points\": [";
+  for (size_t j = 0; j < g.points.size(); ++j) {
+    o += (j ? ", [" : "[") + formatNumber(g.points[j].x()) + ", " + formatNumber(g.points[j].y()) +
+         "]";
+  }
+  return o + "]}";
 }
 
 }  // namespace human::json

@@ -1,0 +1,117 @@
+// Helpers for reading the project's JSON formats with file:line:column messages.
+#pragma once
+
+#include <cmath>
+#include <initializer_list>
+#include <string>
+
+#include "human/body.h"
+#include "human/io.h"
+#include "json.h"
+
+namespace human::json {
+
+constexpr double kDeg = M_PI / 180;
+constexpr size_t kMaxPoints = 1000;
+
+using Type = Value::Type;
+
+class Reader {
+ public:
+  explicit Reader(const std::string& name) : name_(name) {}
+
+  [[noreturn]] void fail(const Value& v, const std::string& what) const {
+    throw ParseError(place(v) + what);
+  }
+  std::string place(const Value& v) const {
+    return name_ + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) + ": ";
+  }
+
+  void expectType(const Value& v, Type t, const std::string& what) const {
+    if (v.type != t) {
+      fail(v, what + " must be " + typeName(t) + ", not " + typeName(v.type));
+    }
+  }
+  void allowOnly(const Value& obj, std::initializer_list<const char*> keys,
+                 const std::string& what) const {
+    for (size_t i = 0; i < obj.members.size(); ++i) {
+      bool ok = false;
+      for (const char* k : keys) ok = ok || obj.members[i].first == k;
+      if (!ok) {
+        std::string list;
+        for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
+        throw ParseError(name_ + ":" + std::to_string(obj.keyPlaces[i].first) + ":" +
+                         std::to_string(obj.keyPlaces[i].second) + ": unknown member \"" +
+                         obj.members[i].first + "\" in " + what + " (known: " + list + ")");
+      }
+    }
+  }
+  const Value& require(const Value& obj, const char* key, const std::string& what) const {
+    const Value* v = obj.find(key);
+    if (!v) fail(obj, what + " needs the member \"" + key + "\"");
+    return *v;
+  }
+  double number(const Value& v, const std::string& what) const {
+    expectType(v, Type::Number, what);
+    return v.number;
+  }
+  double numberOr(const Value& obj, const char* key, double fallback,
+                  const std::string& what) const {
+    const Value* v = obj.find(key);
+    return v ? number(*v, what + " \"" + key + "\"") : fallback;
+  }
+  Eigen::Vector3d vec3(const Value& v, const std::string& what) const {
+    expectType(v, Type::Array, what);
+    if (v.items.size() != 3) {
+      fail(v, what + " must have 3 numbers, not " + std::to_string(v.items.size()));
+    }
+    return {number(v.items[0], what), number(v.items[1], what), number(v.items[2], what)};
+  }
+  Eigen::Vector3d vec3Or(const Value& obj, const char* key, const std::string& what) const {
+    const Value* v = obj.find(key);
+    return v ? vec3(*v, what + " \"" + key + "\"") : Eigen::Vector3d::Zero();
+  }
+
+ private:
+  const std::string& name_;
+};
+
+inline Ring readRing(const Reader& rd, const Value& v, const std::string& what) {
+  rd.expectType(v, Type::Object, what);
+  rd.allowOnly(v, {"tz", "tilt_deg", "twist_deg", "sx", "sy", "points"}, what);
+  Ring r;
+  r.tz = rd.numberOr(v, "tz", 0, what);
+  r.tilt = rd.numberOr(v, "tilt_deg", 0, what) * kDeg;
+  r.twist = rd.numberOr(v, "twist_deg", 0, what) * kDeg;
+  r.sx = rd.numberOr(v, "sx", 1, what);
+  r.sy = rd.numberOr(v, "sy", 1, what);
+  if (r.sx < 0) rd.fail(*v.find("sx"), what + " \"sx\" must not be negative");
+  if (r.sy < 0) rd.fail(*v.find("sy"), what + " \"sy\" must not be negative");
+  const Value& pts = rd.require(v, "points", what);
+  rd.expectType(pts, Type::Array, what + " \"points\"");
+  if (pts.items.size() < 4) {
+    rd.fail(pts,
+            what + " has " + std::to_string(pts.items.size()) + " points; a ring needs at least 4");
+  }
+  if (pts.items.size() > kMaxPoints) {
+    rd.fail(pts, what + " has more than " + std::to_string(kMaxPoints) + " points");
+  }
+  for (size_t j = 0; j < pts.items.size(); ++j) {
+    const Value& p = pts.items[j];
+    const std::string pw = what + " point " + std::to_string(j);
+    rd.expectType(p, Type::Array, pw);
+    if (p.items.size() != 2) rd.fail(p, pw + " must be [x, y]");
+    r.points.emplace_back(rd.number(p.items[0], pw), rd.number(p.items[1], pw));
+  }
+  return r;
+}
+
+/// Reads a whole file into memory, refusing anything over 64 MiB; throws ParseError.
+std::string readFile(const std::string& path);
+
+/// A ring as the model file writes it: {"tz": .., "tilt_deg": .., ..., "points": [[x, y], ...]}.
+std::string formatRing(const Ring& r);
+/// The shortest decimal that reads back as the same double.
+std::string formatNumber(double d);
+
+}  // namespace human::json
