@@ -5,6 +5,7 @@ add_library(human_core
   src/io.cpp
   src/mesh.cpp
   src/shapes.cpp
+  src/shapes_io.cpp
   src/tessellate.cpp
 )
 target_include_directories(human_core

@@ -5,6 +5,7 @@ add_executable(human_unit_tests
   unit/basis_test.cpp
   unit/body_test.cpp
   unit/io_test.cpp
+  unit/shapes_test.cpp
   unit/tessellate_test.cpp
   unit/test_models.cpp
 )

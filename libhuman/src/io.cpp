@@ -31,7 +31,9 @@ Body parseBody(const std::string& text, const std::string& name,
   const Reader rd(name);
   const Value doc = json::parse(text, name);
   rd.expectType(doc, Type::Object, "the model file");
-  rd.allowOnly(doc, {"format", "version", "name", "units", "notes", "tension", "root", "segments"},
+  rd.allowOnly(doc,
+               {"format", "version", "name", "units", "notes", "tension", "root", "segments",
+                "joint_shapes"},
                "the model file");
   const Value& format = rd.require(doc, "format", "the model file");
   if (format.type != Type::String || format.string != "human-model") {
@@ -54,6 +56,34 @@ Body parseBody(const std::string& text, const std::string& name,
     body.root = Eigen::Isometry3d::Identity();
     body.root.translate(rd.vec3Or(*root, "position", "the root"));
     body.root.rotate(jointRotation(rd.vec3Or(*root, "rotation_deg", "the root") * kDeg));
+  }
+  if (const Value* js = doc.find("joint_shapes")) {
+    rd.expectType(*js, Type::Array, "\"joint_shapes\"");
+    for (const Value& v : js->items) {
+      rd.expectType(v, Type::Object, "a \"joint_shapes\" entry");
+      rd.allowOnly(v, {"file", "joint", "parent", "mirror"}, "a \"joint_shapes\" entry");
+      JointShapesRef ref;
+      const Value& f = rd.require(v, "file", "a \"joint_shapes\" entry");
+      rd.expectType(f, Type::String, "\"file\"");
+      ref.file = f.string;
+      if (const Value* j = v.find("joint")) {
+        rd.expectType(*j, Type::String, "\"joint\"");
+        ref.joint = j->string;
+      }
+      if (const Value* p = v.find("parent")) {
+        rd.expectType(*p, Type::String, "\"parent\"");
+        ref.parent = p->string;
+      }
+      if (const Value* m = v.find("mirror")) {
+        rd.expectType(*m, Type::Bool, "\"mirror\"");
+        ref.mirror = m->boolean;
+      }
+      if (ref.joint.empty() != ref.parent.empty()) {
+        rd.fail(v, "a \"joint_shapes\" entry names both \"joint\" and \"parent\", or neither");
+      }
+      ref.place = rd.place(v);
+      body.jointShapes.push_back(ref);
+    }
   }
   const Value& segs = rd.require(doc, "segments", "the model file");
   rd.expectType(segs, Type::Array, "\"segments\"");
@@ -199,6 +229,19 @@ std::string formatBody(const Body& body) {
   const double rz = std::atan2(r(1, 0), r(1, 1));
   o << "  \"root\": {\"position\": " << vec(body.root.translation())
     << ", \"rotation_deg\": " << vec(Eigen::Vector3d(rx, ry, rz), 1 / kDeg) << "},\n";
+  if (!body.jointShapes.empty()) {
+    o << "  \"joint_shapes\": [";
+    for (size_t i = 0; i < body.jointShapes.size(); ++i) {
+      const JointShapesRef& r = body.jointShapes[i];
+      o << (i ? ",\n    " : "\n    ") << "{\"file\": " << json::quote(r.file);
+      if (!r.joint.empty()) {
+        o << ", \"joint\": " << json::quote(r.joint) << ", \"parent\": " << json::quote(r.parent);
+      }
+      if (r.mirror) o << ", \"mirror\": true";
+      o << "}";
+    }
+    o << "\n  ],\n";
+  }
   o << "  \"segments\": [";
   for (int i = 0; i < body.size(); ++i) {
     const Segment& s = body.segment(i);

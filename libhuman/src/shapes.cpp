@@ -9,7 +9,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace human {
 
@@ -123,6 +122,14 @@ void JointShapes::prepare() {
         throw ModelError(who + ": standards " + std::to_string(j) + " and " + std::to_string(i) +
                          " have the same orientation");
       }
+    }
+  }
+  if (!ringsPerSegment.empty()) {
+    size_t need = 0;
+    for (size_t n : pointsPerRing) need += kRingHeader + 2 * n;
+    if (need != standards[0].state.size()) {
+      throw ModelError(who + ": the states hold " + std::to_string(standards[0].state.size()) +
+                       " numbers but the ring layout needs " + std::to_string(need));
     }
   }
   axes_.assign(d, {});
@@ -249,9 +256,10 @@ AxisWeights linearWeights(const std::vector<double>& ax, double x) {
   return w;
 }
 
-// Cubic Hermite on the cell with tangents from central differences over the non-uniform keys
-// (one-sided at the ends): it passes through every node and is C1 across nodes. Written as
-// weights on the node values, as formula 4.1 of the thesis has it.
+// Cubic Hermite on the cell, with the tangent at each node taken from the parabola through
+// it and its two neighbours (the nearest three nodes at the ends), so that it is second-order
+// accurate on non-uniform keys and the interpolant third-order. It passes through every node, is
+// C1 across nodes, and is written as weights on the node values (formula 4.1 with k = 1).
 AxisWeights cubicWeights(const std::vector<double>& ax, double x) {
   const int n = static_cast<int>(ax.size());
   if (n <= 2) return linearWeights(ax, x);
@@ -260,22 +268,26 @@ AxisWeights cubicWeights(const std::vector<double>& ax, double x) {
   const double t = (x - ax[a]) / h, t2 = t * t, t3 = t2 * t;
   const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2,
                h11 = t3 - t2;
-  // Tangent at node k as weights on nodes: m_k = sum c_i p_i.
-  std::map<int, double> acc;
+  double acc[4] = {0, 0, 0, 0};  // nodes a-1 .. a+2
+  const int base = a - 1;
+  auto add = [&](int node, double w) { acc[node - base] += w; };
+  // Tangent at node k as weights on the three nodes of its parabola.
   auto tangent = [&](int k, double factor) {
-    const int lo = std::max(k - 1, 0), hi = std::min(k + 1, n - 1);
-    const double span = ax[hi] - ax[lo];
-    acc[hi] += factor / span;
-    acc[lo] -= factor / span;
+    const int first = std::clamp(k - 1, 0, n - 3);
+    const double x0 = ax[first], x1 = ax[first + 1], x2 = ax[first + 2], xk = ax[k];
+    add(first, factor * ((xk - x1) + (xk - x2)) / ((x0 - x1) * (x0 - x2)));
+    add(first + 1, factor * ((xk - x0) + (xk - x2)) / ((x1 - x0) * (x1 - x2)));
+    add(first + 2, factor * ((xk - x0) + (xk - x1)) / ((x2 - x0) * (x2 - x1)));
   };
-  acc[a] += h00;
-  acc[a + 1] += h01;
+  add(a, h00);
+  add(a + 1, h01);
   tangent(a, h10 * h);
   tangent(a + 1, h11 * h);
   AxisWeights w;
-  for (const auto& [i, c] : acc) {
-    w.index[w.count] = i;
-    w.weight[w.count] = c;
+  for (int i = 0; i < 4; ++i) {
+    if (base + i < 0 || base + i >= n) continue;
+    w.index[w.count] = base + i;
+    w.weight[w.count] = acc[i];
     ++w.count;
   }
   return w;
@@ -432,6 +444,29 @@ Eigen::VectorXd JointShapes::orientationOf(const Body& body) const {
     }
   }
   return q;
+}
+
+void JointShapes::takeLayoutFrom(const Body& body) {
+  ringsPerSegment.clear();
+  pointsPerRing.clear();
+  for (int s : segmentsIn(body)) {
+    ringsPerSegment.push_back(body.segment(s).rings.size());
+    for (const Ring& r : body.segment(s).rings) pointsPerRing.push_back(r.points.size());
+  }
+}
+
+void checkJointShapesFit(const JointShapes& shapes, const Body& body) {
+  JointShapes probe;
+  probe.child = shapes.child;
+  probe.parent = shapes.parent;
+  probe.takeLayoutFrom(body);
+  if (probe.ringsPerSegment != shapes.ringsPerSegment ||
+      probe.pointsPerRing != shapes.pointsPerRing) {
+    const int c = body.find(shapes.child);
+    throw ModelError("the standard shapes of joint '" + shapes.child +
+                         "' do not fit its segments: their rings or points differ in number",
+                     c);
+  }
 }
 
 std::vector<ShapeClamp> JointShapes::apply(Body& body) const {

@@ -80,12 +80,22 @@ struct ClampReport {
   bool clamped() const { return !items.empty(); }
 };
 
+/// A standard-shape file the model refers to (the model file's "joint_shapes"): the file, and
+/// optionally the joint it is used for instead of its own (mirrored for the other side).
+struct JointShapesRef {
+  std::string file;  ///< as written, relative to the model file
+  std::string joint, parent;
+  bool mirror = false;
+  std::string place;  ///< "model.json:12:5: ", for messages
+};
+
 /// The whole figure: a tree of segments plus the root's placement in the world.
 class Body {
  public:
   std::string name;
   double tension = 0.5;  ///< the cardinal tension a of thesis 4.1
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+  std::vector<JointShapesRef> jointShapes;  ///< standard shapes to load with the model
 
   /// Appends a segment; its parent must already be in the body. Returns its index.
   int addSegment(Segment s);

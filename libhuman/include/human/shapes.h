@@ -59,6 +59,12 @@ class JointShapes {
   Interpolator method = Interpolator::InverseSquare;
   bool enabled = true;    ///< off: the body keeps its raw rings (no interpolation)
   bool mirrored = false;  ///< the standards are those of the mirror-image joint
+  /// The layout of every state: the parent's and the child's ring counts, then the point count
+  /// of each ring (parent's rings first).
+  std::vector<size_t> ringsPerSegment, pointsPerRing;
+
+  /// Takes the layout from the two segments in the body.
+  void takeLayoutFrom(const Body& body);
 
   /// Checks the standards and precomputes what SHAPE needs (the grid, the radial weights).
   /// Grid methods need one standard at every node of a grid of keys; every method needs at
@@ -98,6 +104,21 @@ class JointShapes {
   std::vector<double> gridShape(const Eigen::VectorXd& q) const;
   std::vector<double> radialShape(const Eigen::VectorXd& q) const;
 };
+
+/// Reads a standard-shape file (docs/formats/shapes.md); the result is prepared. Throws
+/// ParseError ("file:line:column: what") on bad input.
+JointShapes loadJointShapes(const std::string& path);
+JointShapes parseJointShapes(const std::string& text, const std::string& name);
+/// The standard-shape file's text, and its atomic save.
+std::string formatJointShapes(const JointShapes& shapes);
+void saveJointShapes(const JointShapes& shapes, const std::string& path);
+
+/// Checks that every standard's state fits the body's two segments; throws ModelError.
+void checkJointShapesFit(const JointShapes& shapes, const Body& body);
+
+/// Loads the standard-shape files a model refers to (Body::jointShapes), resolved relative to
+/// the model file's folder, checked against the body. Throws ParseError naming the place.
+std::vector<JointShapes> loadBodyJointShapes(const Body& body, const std::string& modelPath);
 
 /// Applies every enabled joint's SHAPE at the body's posture; returns all clamps, in order.
 std::vector<ShapeClamp> applyJointShapes(Body& body, const std::vector<JointShapes>& joints);
