@@ -109,7 +109,9 @@ TEST(Shape, RadialBasisReturnsScatteredStandardsAndStaysNearThemBetween) {
   for (const StandardShape& s : js.standards) {
     EXPECT_LT(maxAbsDiff(js.shape(s.key), s.state), 1e-12);
     // Just beside a standard, the solve's own value agrees with it.
-    const Eigen::VectorXd near = s.key + Eigen::Vector2d(1e-9, -1e-9);
+    Eigen::VectorXd near = s.key;
+    near[0] += 1e-9;
+    near[1] -= 1e-9;
     EXPECT_LT(maxAbsDiff(js.shape(near), s.state), 1e-6);
   }
 }
