@@ -101,7 +101,8 @@ TEST(Shape, RadialBasisReturnsScatteredStandardsAndStaysNearThemBetween) {
   js.method = Interpolator::RadialBasis;
   for (int i = 0; i < 12; ++i) {
     StandardShape s;
-    s.key = Eigen::Vector2d(u(rng), u(rng));
+    s.key.resize(2);
+    s.key << u(rng), u(rng);
     s.state = truth(s.key);
     js.standards.push_back(s);
   }
