@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 
 #include "human/io.h"
 #include "human/mesh.h"
+#include "human/shapes.h"
 #include "human/tessellate.h"
 #include "human/widgets/render.h"
 #include "private_x_server.h"
@@ -16,10 +18,20 @@
 namespace human::app {
 namespace {
 
-// Loads and validates; a ModelError from the loader gets the file name in front.
+// Loads and validates, then shapes each joint that has standard shapes at the model's posture
+// (thesis 4.3.3); a ModelError from the loader gets the file name in front.
 human::Body load(const std::string& path) {
   try {
-    return human::loadBody(path);
+    human::Body body = human::loadBody(path);
+    const std::vector<human::JointShapes> shapes = human::loadBodyJointShapes(body, path);
+    for (const human::ShapeClamp& c : human::applyJointShapes(body, shapes)) {
+      std::fprintf(stderr,
+                   "human: %s: an orientation outside the standard shapes (%g degrees) "
+                   "was shaped as at %g degrees\n",
+                   path.c_str(), c.requested * 180 / M_PI, c.applied * 180 / M_PI);
+    }
+    body.validate();
+    return body;
   } catch (const human::ModelError& e) {
     const std::string what = e.what();
     if (what.rfind(path, 0) == 0) throw;

@@ -1,4 +1,5 @@
 add_library(human_core
+  src/analysis.cpp
   src/basis.cpp
   src/body.cpp
   src/json.cpp

@@ -23,3 +23,12 @@ target_compile_definitions(bench PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
 if(HUMAN_WITH_VTK AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
   add_subdirectory(regression)
 endif()
+
+# The joint studies of thesis 6.2 (knee and elbow): makes the standard shapes in data/ and
+# measures a sweep of each joint; the knee's targets are checked by ctest.
+add_executable(joint_study joint/joint_study.cpp joint/joint_study_main.cpp)
+target_link_libraries(joint_study PRIVATE human_core)
+add_test(NAME knee_sweep_to_60_degrees_keeps_volume_without_folding
+  COMMAND joint_study sweep ${HUMAN_DATA_DIR} --table ${CMAKE_CURRENT_BINARY_DIR}/joint_sweep.md
+    --check)
+set_tests_properties(knee_sweep_to_60_degrees_keeps_volume_without_folding PROPERTIES TIMEOUT 300)
