@@ -32,3 +32,16 @@ add_test(NAME knee_sweep_to_60_degrees_keeps_volume_without_folding
   COMMAND joint_study sweep ${HUMAN_DATA_DIR} --table ${CMAKE_CURRENT_BINARY_DIR}/joint_sweep.md
     --check)
 set_tests_properties(knee_sweep_to_60_degrees_keeps_volume_without_folding PROPERTIES TIMEOUT 300)
+
+if(HUMAN_WITH_VTK)
+  add_executable(joint_figures joint/joint_figures.cpp joint/joint_study.cpp)
+  target_link_libraries(joint_figures PRIVATE human_widgets human_core)
+endif()
+if(TARGET joint_figures AND TARGET human_image_compare)
+  add_test(NAME knee_figures_6_3_6_4_6_5_match_baselines
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/joint/figures_compare.sh
+      $<TARGET_FILE:joint_figures> $<TARGET_FILE:human_image_compare> ${HUMAN_DATA_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/joint_figures ${CMAKE_CURRENT_SOURCE_DIR}/regression/baselines)
+  set_tests_properties(knee_figures_6_3_6_4_6_5_match_baselines
+    PROPERTIES TIMEOUT 180 LABELS "regression;render")
+endif()

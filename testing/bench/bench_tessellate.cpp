@@ -7,6 +7,7 @@
 #include <map>
 
 #include "human/io.h"
+#include "human/shapes.h"
 #include "human/tessellate.h"
 #include "test_models.h"
 
@@ -100,6 +101,43 @@ BENCHMARK_CAPTURE(IncrementalUpdateAfterOneRotation, shoulder, "right_upper_arm"
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(IncrementalUpdateAfterOneRotation, neck, "neck")->Unit(benchmark::kMicrosecond);
 
+// A knee rotation with its SHAPE (thesis 4.3.3): the interpolated standard is written into the
+// thigh and shank, then the surface is brought up to date.
+void KneeRotationWithShape(benchmark::State& state, Interpolator method) {
+  Body b = figure();
+  std::vector<JointShapes> shapes = loadBodyJointShapes(b, models::defaultFigurePath());
+  JointShapes* knee = nullptr;
+  for (JointShapes& js : shapes) {
+    if (js.child == "right_shank") knee = &js;
+  }
+  if (!knee) {
+    state.SkipWithError("the default figure has no right knee standards");
+    return;
+  }
+  knee->method = method;
+  knee->prepare();
+  const int s = b.find("right_shank");
+  Tessellator tess(9);
+  tess.build(b);
+  bool flip = false;
+  for (auto _ : state) {
+    flip = !flip;
+    b.segment(s).pose.x() = flip ? 1.1 : 1.3;  // 63 and 74 degrees of flexion
+    knee->apply(b);
+    benchmark::DoNotOptimize(tess.update(b).positions.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * tess.mesh().positions.size()));
+  state.counters["patches_evaluated"] = tess.stats().patchesEvaluated;
+  state.counters["patches_transformed"] = tess.stats().patchesTransformed;
+}
+BENCHMARK_CAPTURE(KneeRotationWithShape, multilinear, Interpolator::Multilinear)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(KneeRotationWithShape, inverse_square, Interpolator::InverseSquare)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(KneeRotationWithShape, cubic, Interpolator::Cubic)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(KneeRotationWithShape, radial_basis, Interpolator::RadialBasis)
+    ->Unit(benchmark::kMicrosecond);
+
 // Collects real times so the ratios can be printed once everything has run.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -137,7 +175,8 @@ int main(int argc, char** argv) {
                   ref->second / full->second);
     }
     for (const auto& [name, time] : t) {
-      if (name.rfind("IncrementalUpdateAfterOneRotation", 0) == 0) {
+      if (name.rfind("IncrementalUpdateAfterOneRotation", 0) == 0 ||
+          name.rfind("KneeRotationWithShape", 0) == 0) {
         std::printf("  %-45s %.1fx faster than a full rebuild\n", name.c_str(),
                     full->second / time);
       }

@@ -146,8 +146,6 @@ JointShapes subset(const JointShapes& all, const JointSpec& spec, const std::vec
   return js;
 }
 
-namespace {
-
 // The two segments alone as one closed tube: the parent as root where it stands, a pole added
 // before its first ring and after the child's last.
 Body jointRegion(const Body& body, int p, int c) {
@@ -178,8 +176,6 @@ Body jointRegion(const Body& body, int p, int c) {
   out.addSegment(b);
   return out;
 }
-
-}  // namespace
 
 std::vector<std::pair<std::pair<int, int>, int>> intersectionRings(const Body& body,
                                                                    const JointSpec& spec) {

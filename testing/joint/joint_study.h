@@ -45,6 +45,9 @@ std::vector<SweepRow> sweep(const Body& body, const JointSpec& spec, const Joint
 std::vector<std::pair<std::pair<int, int>, int>> intersectionRings(const Body& body,
                                                                    const JointSpec& spec);
 
+/// The parent and child segments alone as one closed tube, where they stand in `body`.
+Body jointRegion(const Body& body, int parent, int child);
+
 /// The same standards restricted to those at the given flexion angles (degrees).
 JointShapes subset(const JointShapes& all, const JointSpec& spec, const std::vector<double>& deg);
 

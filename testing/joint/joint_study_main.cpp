@@ -68,31 +68,41 @@ int sweepJoint(std::FILE* out, const std::string& dir, const char* model, const 
     std::fprintf(out, "| %.0f | %s | %s | %s |\n", 180 - r5[i].flexionDeg, cell(none[i]).c_str(),
                  cell(r3[i]).c_str(), cell(r5[i]).c_str());
   }
-  // Every interpolator over the whole sweep in 5 degree steps.
-  std::fprintf(out,
-               "\n| %s, whole sweep | worst volume change | smallest ring gap | folding | "
-               "intersecting pairs |\n|---|---|---|---|---|\n",
-               spec.child.c_str());
-  auto line = [&](const char* what, const Summary& s) {
-    std::fprintf(out, "| %s | %.1f %% | %.1f mm | %s | %lld |\n", what, 100 * s.worstVolume,
-                 1000 * s.smallestGap, s.folding ? "yes" : "no", s.intersections);
-  };
-  line("no interpolation", summarise(none));
+  // Every interpolator over the sweep in 5 degree steps, down to 60 degrees and beyond.
   // The targets hold down to a joint angle of 60 degrees; deeper flexion is reported, not
   // passed (see README: the thigh and calf would have to be pressed flat against each other).
   const double kCheckedFlexion = 120;
-  const Summary fiveDefault = summarise(r5, kCheckedFlexion);
-  line("5 standards, 180 to 60 degrees", fiveDefault);
+  std::fprintf(out,
+               "\n| %s, 5 degree steps | 180 to 60 degrees: worst volume change, smallest "
+               "ring gap, intersecting pairs | 55 to 20 degrees: the same |\n|---|---|---|\n",
+               spec.child.c_str());
+  auto part = [&](const std::vector<SweepRow>& rows, bool deep) {
+    std::vector<SweepRow> in;
+    for (const SweepRow& r : rows) {
+      if ((r.flexionDeg > kCheckedFlexion + 1e-9) == deep) in.push_back(r);
+    }
+    const Summary s = summarise(in);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.1f %%, %s%.1f mm, %lld", 100 * s.worstVolume,
+                  s.folding ? "fold " : "", 1000 * s.smallestGap, s.intersections);
+    return std::string(buf);
+  };
+  auto line = [&](const std::string& what, const std::vector<SweepRow>& rows) {
+    std::fprintf(out, "| %s | %s | %s |\n", what.c_str(), part(rows, false).c_str(),
+                 part(rows, true).c_str());
+  };
+  line("no interpolation", none);
   for (Interpolator m : {Interpolator::Multilinear, Interpolator::InverseSquare,
                          Interpolator::Cubic, Interpolator::RadialBasis}) {
     for (const JointShapes* base : {&three, &five}) {
       JointShapes js = *base;
       js.method = m;
       js.prepare();
-      const std::string what = std::to_string(js.standards.size()) + " standards, " + toString(m);
-      line(what.c_str(), summarise(sweep(body, spec, &js, maxDeg, 5)));
+      line(std::to_string(js.standards.size()) + " standards, " + toString(m),
+           sweep(body, spec, &js, maxDeg, 5));
     }
   }
+  const Summary fiveDefault = summarise(r5, kCheckedFlexion);
   if (!check) return 0;
   int failures = 0;
   std::fprintf(stderr,
