@@ -28,10 +28,10 @@ endif()
 # measures a sweep of each joint; the knee's targets are checked by ctest.
 add_executable(joint_study joint/joint_study.cpp joint/joint_study_main.cpp)
 target_link_libraries(joint_study PRIVATE human_core)
-add_test(NAME knee_sweep_to_60_degrees_keeps_volume_without_folding
+add_test(NAME knee_sweep_keeps_volume_without_folding
   COMMAND joint_study sweep ${HUMAN_DATA_DIR} --table ${CMAKE_CURRENT_BINARY_DIR}/joint_sweep.md
     --check)
-set_tests_properties(knee_sweep_to_60_degrees_keeps_volume_without_folding PROPERTIES TIMEOUT 300)
+set_tests_properties(knee_sweep_keeps_volume_without_folding PROPERTIES TIMEOUT 300)
 
 if(HUMAN_WITH_VTK)
   add_executable(joint_figures joint/joint_figures.cpp joint/joint_study.cpp)

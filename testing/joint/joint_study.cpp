@@ -14,13 +14,14 @@ namespace {
 constexpr double kDeg = M_PI / 180;
 
 // The rules' constants, chosen by measuring the knee's sweep (joint_study try DATA knee).
-constexpr double kReach = 0.8;     // rings within this fraction of the parent's length move
-constexpr double kMargin = 0.01;   // kept from the bisecting plane, fraction of a 0.43 m thigh
-constexpr double kTilt = 1.0;      // of the half angle, at the joint
-constexpr double kMove = 0.35;     // how far the rings move toward a closed joint
-constexpr double kMaxSy = 1.3;     // sy's growth with the tilt
-constexpr double kMaxSx = 1.3;     // sideways growth to give back a cut ring's area
-constexpr double kMaxFront = 1.2;  // and the front's
+constexpr double kReach = 0.8;      // rings within this fraction of the parent's length move
+constexpr double kMargin = 0.01;    // kept from the bisecting plane, fraction of a 0.43 m thigh
+constexpr double kTilt = 1.0;       // of the half angle, at the joint
+constexpr double kMove = 0.35;      // how far the rings move toward a closed joint
+constexpr double kMaxSy = 1.3;      // sy's growth with the tilt
+constexpr double kMaxSx = 1.3;      // sideways growth to give back a cut ring's area
+constexpr double kMaxFront = 1.2;   // and the front's
+constexpr double kMinInner = 0.15;  // what is left of a point drawn into a deep crease
 
 double polygonArea(const std::vector<Eigen::Vector2d>& p, double sx, double sy) {
   double a = 0;
@@ -51,23 +52,33 @@ void shapeSide(Segment& s, int side, const Eigen::Vector3d& joint, const Eigen::
     const double moved = d * (1 - kMove * closing * w);
     r.tz = side < 0 ? joint.z() - moved : joint.z() + moved;
   }
-  // Nothing may pass through the bisecting plane: draw such points toward the ring's centre,
-  // then give the area back on the outer side of the bend (the front, +y), so that the volume
-  // stays; the growth is bounded so that a deeply cut ring does not balloon.
+  // Nothing may pass through the bisecting plane. The plane holds the joint's x axis, and so
+  // does every ring plane, so they meet in a line y = const of the ring: a point beyond is moved
+  // along the ring's y onto the line (keeping the points' spacing, so the ring's curve does not
+  // loop), a margin inside it; a ring whose centre is itself close to the plane (next to a
+  // deeply bent joint) keeps half its centre's distance instead, folding its inner side into
+  // the crease. Then the area is given back (below) so that the volume stays.
   for (Ring& r : s.rings) {
     if (r.sx == 0 && r.sy == 0) continue;
     const Eigen::Affine3d x = r.transform();
     const Eigen::Vector3d c = x * Eigen::Vector3d::Zero();
     const double sc = side * (c - joint).dot(nb);  // > 0 on the segment's own side
-    if (sc <= 2 * margin) continue;
+    const double keep = std::min(margin, 0.5 * std::max(sc, 0.0));
+    const double g = side * (x.linear() * Eigen::Vector3d::UnitY()).dot(nb);
     const double before = polygonArea(r.points, r.sx, r.sy);
     bool moved = false;
     for (auto& p : r.points) {
-      const Eigen::Vector3d q = x * Eigen::Vector3d(p.x(), p.y(), 0);
-      const double sq = side * (q - joint).dot(nb);
-      if (sq >= margin) continue;
-      const double k = (sc - margin) / (sc - sq);  // the fraction of the way out that stays
-      p *= std::clamp(k, 0.0, 1.0);
+      const double sq = side * (x * Eigen::Vector3d(p.x(), p.y(), 0) - joint).dot(nb);
+      if (sq >= keep) continue;
+      const double s0 = sq - p.y() * g;  // the same point moved to y = 0
+      const double y = g != 0 ? (keep - s0) / g : 0.0;
+      if (g != 0 && s0 >= keep && y * p.y() >= 0 && std::abs(y) < std::abs(p.y())) {
+        p.y() = y;
+      } else {
+        // Even y = 0 is beyond: draw the point toward the centre as far as it must go.
+        const double k = sc > keep ? (sc - keep) / (sc - sq) : 0.0;
+        p *= std::clamp(k, kMinInner, 1.0);
+      }
       moved = true;
     }
     if (!moved) continue;
@@ -106,7 +117,9 @@ void shapeJoint(Body& body, const JointSpec& spec, double flexion) {
   const double a = spec.flexionSign * half;
   const Eigen::Vector3d nbParent(0, -std::sin(a), std::cos(a));
   const Eigen::Vector3d nbChild(0, std::sin(a), std::cos(a));
-  const double reach = kReach * L, margin = kMargin * L / 0.43;
+  // The margin grows as the joint closes: a straight limb is left as it is.
+  const double closing = std::min(1.0, half / (80 * kDeg));
+  const double reach = kReach * L, margin = closing * kMargin * L / 0.43;
   shapeSide(parent, -1, Eigen::Vector3d(0, 0, L), nbParent, a, reach, margin);
   shapeSide(child, +1, Eigen::Vector3d::Zero(), nbChild, -a, reach * child.length / L, margin);
 }
@@ -116,7 +129,10 @@ JointShapes makeStandards(const Body& raw, const JointSpec& spec) {
   js.parent = spec.parent;
   js.child = spec.child;
   js.parameters = {ShapeParameter::ChildRx};
-  js.method = Interpolator::InverseSquare;
+  // Linear between neighbouring standards: the knee's sweep (README) keeps its volume within
+  // 3 % without folding or self-intersection with it, where the inverse-square weights and the
+  // cubic, which overshoot between 60 and 20 degrees, do not.
+  js.method = Interpolator::Multilinear;
   js.takeLayoutFrom(raw);
   const std::vector<int> seg = js.segmentsIn(raw);
   for (double deg : spec.standardsDeg) {

@@ -68,10 +68,9 @@ int sweepJoint(std::FILE* out, const std::string& dir, const char* model, const 
     std::fprintf(out, "| %.0f | %s | %s | %s |\n", 180 - r5[i].flexionDeg, cell(none[i]).c_str(),
                  cell(r3[i]).c_str(), cell(r5[i]).c_str());
   }
-  // Every interpolator over the sweep in 5 degree steps, down to 60 degrees and beyond.
-  // The targets hold down to a joint angle of 60 degrees; deeper flexion is reported, not
-  // passed (see README: the thigh and calf would have to be pressed flat against each other).
-  const double kCheckedFlexion = 120;
+  // Every interpolator over the sweep in 5 degree steps, down to 60 degrees and beyond (where
+  // the thigh and the calf press against each other).
+  const double kDeepFlexion = 120;
   std::fprintf(out,
                "\n| %s, 5 degree steps | 180 to 60 degrees: worst volume change, smallest "
                "ring gap, intersecting pairs | 55 to 20 degrees: the same |\n|---|---|---|\n",
@@ -79,7 +78,7 @@ int sweepJoint(std::FILE* out, const std::string& dir, const char* model, const 
   auto part = [&](const std::vector<SweepRow>& rows, bool deep) {
     std::vector<SweepRow> in;
     for (const SweepRow& r : rows) {
-      if ((r.flexionDeg > kCheckedFlexion + 1e-9) == deep) in.push_back(r);
+      if ((r.flexionDeg > kDeepFlexion + 1e-9) == deep) in.push_back(r);
     }
     const Summary s = summarise(in);
     char buf[96];
@@ -102,11 +101,11 @@ int sweepJoint(std::FILE* out, const std::string& dir, const char* model, const 
            sweep(body, spec, &js, maxDeg, 5));
     }
   }
-  const Summary fiveDefault = summarise(r5, kCheckedFlexion);
+  const Summary fiveDefault = summarise(r5);
   if (!check) return 0;
   int failures = 0;
   std::fprintf(stderr,
-               "%s, 5 standards, 180 to 60 degrees: worst volume change %.1f %%, "
+               "%s, 5 standards, the whole sweep: worst volume change %.1f %%, "
                "smallest ring gap %.1f mm, %s, %lld intersecting pairs\n",
                spec.child.c_str(), 100 * fiveDefault.worstVolume, 1000 * fiveDefault.smallestGap,
                fiveDefault.folding ? "folding" : "no folding", fiveDefault.intersections);
