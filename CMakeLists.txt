@@ -28,6 +28,8 @@ if(HUMAN_NATIVE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Debian's OpenSubdivConfig.cmake is broken; cmake/FindOpenSubdiv.cmake finds the files.
+find_package(OpenSubdiv 3.5 REQUIRED)
 
 set(HUMAN_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 

@@ -7,12 +7,13 @@ add_library(human_core
   src/mesh.cpp
   src/shapes.cpp
   src/shapes_io.cpp
+  src/subdivision.cpp
   src/tessellate.cpp
 )
 target_include_directories(human_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(human_core PUBLIC Eigen3::Eigen)
+target_link_libraries(human_core PUBLIC Eigen3::Eigen PRIVATE OpenSubdiv::osdCPU)
 # sqrt without errno lets the tessellation loops vectorise; nothing here reads errno after it.
 target_compile_options(human_core PRIVATE -fno-math-errno)
 set_target_properties(human_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

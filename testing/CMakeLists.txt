@@ -6,6 +6,7 @@ add_executable(human_unit_tests
   unit/body_test.cpp
   unit/io_test.cpp
   unit/shapes_test.cpp
+  unit/subdivision_test.cpp
   unit/tessellate_test.cpp
   unit/test_models.cpp
 )
