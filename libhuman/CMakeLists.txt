@@ -2,6 +2,7 @@ add_library(human_core
   src/analysis.cpp
   src/basis.cpp
   src/body.cpp
+  src/compare.cpp
   src/json.cpp
   src/io.cpp
   src/mesh.cpp

@@ -4,6 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(human_unit_tests
   unit/basis_test.cpp
   unit/body_test.cpp
+  unit/compare_test.cpp
   unit/io_test.cpp
   unit/shapes_test.cpp
   unit/subdivision_test.cpp
