@@ -6,6 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(human
   main.cpp
   commands.cpp
+  compare.cpp
   private_x_server.cpp
 )
 target_link_libraries(human PRIVATE human_widgets human_core CLI11::CLI11

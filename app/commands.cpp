@@ -11,6 +11,7 @@
 #include "human/io.h"
 #include "human/mesh.h"
 #include "human/shapes.h"
+#include "human/subdivision.h"
 #include "human/tessellate.h"
 #include "human/widgets/render.h"
 #include "private_x_server.h"
@@ -70,10 +71,12 @@ Counts count(const human::Body& body) {
 
 }  // namespace
 
+human::Body loadModel(const std::string& path) { return load(path); }
+
 int runRender(const RenderArgs& args) {
   const human::Body body = load(args.model);
-  human::Tessellator tessellator(args.samples);
-  const human::Mesh& mesh = tessellator.build(body);
+  human::Surfacer surfacer(*human::parseSmoothing(args.smoothing), args.samples);
+  const human::Mesh& mesh = surfacer.build(body);
 
   human::widgets::RenderOptions options;
   options.width = args.width;
@@ -86,8 +89,11 @@ int runRender(const RenderArgs& args) {
   std::ostringstream info;
   info << "MODEL  " << (body.name.empty() ? "(unnamed)" : body.name) << "  ("
        << baseName(args.model) << ")      SEGMENTS  " << body.size() << "      PATCHES  "
-       << grouped(tessellator.stats().patchesTotal) << "      TRIANGLES  "
+       << grouped(surfacer.patches()) << "      TRIANGLES  "
        << grouped(static_cast<long long>(mesh.triangles.size()));
+  if (surfacer.smoothing() != human::Smoothing::Cardinal) {
+    info << "      SMOOTHING  " << human::smoothingName(surfacer.smoothing());
+  }
   options.info = info.str();
 
   std::optional<PrivateXServer> xserver;
@@ -109,11 +115,11 @@ int runRender(const RenderArgs& args) {
 
 int runInfo(const InfoArgs& args) {
   const human::Body body = load(args.model);
-  human::Tessellator tessellator(args.samples);
-  const human::Mesh& mesh = tessellator.build(body);
+  human::Surfacer surfacer(*human::parseSmoothing(args.smoothing), args.samples);
+  const human::Mesh& mesh = surfacer.build(body);
   const human::MeshMeasures m = human::measure(mesh);
   const Counts c = count(body);
-  const int patches = tessellator.stats().patchesTotal;
+  const int patches = surfacer.patches();
 
   if (args.json) {
     nlohmann::ordered_json j;
@@ -125,6 +131,7 @@ int runInfo(const InfoArgs& args) {
     j["points"] = c.points;
     j["patches"] = patches;
     j["samples"] = args.samples;
+    j["smoothing"] = args.smoothing;
     j["vertices"] = mesh.positions.size();
     j["triangles"] = mesh.triangles.size();
     j["bounds"] = {{"min", {m.boundsMin.x(), m.boundsMin.y(), m.boundsMin.z()}},
@@ -152,6 +159,7 @@ int runInfo(const InfoArgs& args) {
   row("rings", grouped(c.rings));
   row("control points", grouped(c.points));
   row("patches", grouped(patches));
+  row("smoothing", args.smoothing);
   row("vertices", grouped(static_cast<long long>(mesh.positions.size())) +
                       fmt("  (%d x %d samples a patch)", args.samples, args.samples));
   row("triangles", grouped(static_cast<long long>(mesh.triangles.size())));

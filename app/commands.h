@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "human/body.h"
+
 namespace human::app {
 
 /// Exit codes of every subcommand.
@@ -11,6 +13,7 @@ enum Exit { kOk = 0, kBadInput = 2, kInternal = 3 };
 
 struct RenderArgs {
   std::string model;
+  std::string smoothing = "cardinal";  ///< cardinal, subdivision, subdivision-interpolating
   std::string output;
   std::string view = "four";  ///< front, side, top, perspective (or global), four
   int width = 1280, height = 800;
@@ -23,9 +26,26 @@ int runRender(const RenderArgs& args);
 
 struct InfoArgs {
   std::string model;
+  std::string smoothing = "cardinal";
   int samples = 9;
   bool json = false;
 };
 int runInfo(const InfoArgs& args);
+
+struct CompareArgs {
+  std::string model;
+  int samples = 9;
+  int repeat = 21;  ///< timed builds of each surface; the median is reported
+  bool json = false, markdown = false;
+  std::string image;  ///< the surfaces side by side as a PNG, when given
+  std::string view = "front";
+  int width = 1500, height = 800;
+  bool verbose = false;
+};
+/// human compare: the cardinal and the subdivision surfaces of one model, measured.
+int runCompare(const CompareArgs& args);
+
+/// Loads and validates a model file; errors name the file.
+human::Body loadModel(const std::string& path);
 
 }  // namespace human::app

@@ -60,6 +60,14 @@ int run(int argc, char** argv) {
   renderCmd->add_option("--samples", render.samples, "Samples per patch edge")
       ->check(CLI::Range(2, 64))
       ->capture_default_str();
+  const std::vector<std::string> smoothings = {"cardinal", "subdivision",
+                                               "subdivision-interpolating"};
+  renderCmd
+      ->add_option("--smoothing", render.smoothing,
+                   "cardinal (the thesis's patches), subdivision (Catmull-Clark limit of the "
+                   "control net) or subdivision-interpolating (through the control points)")
+      ->check(CLI::IsMember(smoothings))
+      ->capture_default_str();
   bool noSkeleton = false;
   renderCmd->add_flag("--no-skeleton", noSkeleton, "Draw the surface only");
   renderCmd
@@ -75,6 +83,39 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(2, 64))
       ->capture_default_str();
   infoCmd->add_flag("--json", info.json, "Machine-readable output");
+  infoCmd
+      ->add_option("--smoothing", info.smoothing,
+                   "cardinal, subdivision or "
+                   "subdivision-interpolating")
+      ->check(CLI::IsMember(smoothings))
+      ->capture_default_str();
+
+  human::app::CompareArgs compare;
+  std::string compareSize = "1500x800";
+  CLI::App* compareCmd = app.add_subcommand(
+      "compare",
+      "Measure the cardinal surface against the Catmull-Clark surfaces of the same control net: "
+      "control-point and surface distances, areas and volumes per segment, and build times");
+  compareCmd->add_option("model", compare.model, "Model file (JSON)")->required();
+  compareCmd->add_option("--samples", compare.samples, "Samples per patch edge")
+      ->check(CLI::Range(2, 64))
+      ->capture_default_str();
+  compareCmd->add_option("--repeat", compare.repeat, "Timed builds of each surface (median)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  compareCmd->add_flag("--json", compare.json, "Machine-readable output (SI units)");
+  compareCmd->add_flag("--markdown", compare.markdown, "The tables as Markdown");
+  compareCmd->add_option("--image", compare.image,
+                         "Also render the three surfaces side by side to this PNG");
+  compareCmd
+      ->add_option("--view", compare.view, "View of the image: front, side, top or perspective")
+      ->check(CLI::IsMember({"front", "side", "top", "perspective", "global"}))
+      ->capture_default_str();
+  compareCmd->add_option("--size", compareSize, "Image size WIDTHxHEIGHT")
+      ->check(CLI::Validator(
+          [&compare](std::string& s) { return parseSize(s, compare.width, compare.height); },
+          "WxH"))
+      ->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -87,6 +128,10 @@ int run(int argc, char** argv) {
     render.skeleton = !noSkeleton;
     render.verbose = verbose;
     return human::app::runRender(render);
+  }
+  if (*compareCmd) {
+    compare.verbose = verbose;
+    return human::app::runCompare(compare);
   }
   return human::app::runInfo(info);
 }

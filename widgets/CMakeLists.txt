@@ -8,6 +8,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOImage
   ImagingCore
   InteractionStyle
+  RenderingAnnotation
   RenderingCore
   RenderingFreeType
   RenderingOpenGL2
@@ -17,6 +18,7 @@ add_library(human_widgets
   src/png_output.cpp
   src/polydata.cpp
   src/render.cpp
+  src/side_by_side.cpp
   src/skeleton.cpp
   src/surface.cpp
   src/version.cpp

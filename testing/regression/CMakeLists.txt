@@ -98,3 +98,30 @@ set_tests_properties(
   render_bad_size_exits_2 info_default_json
   version_names_vtk
   PROPERTIES TIMEOUT 60 LABELS "regression;cli")
+
+# The subdivision surfaces (issue 6): the three surfaces side by side, and the command line.
+add_test(NAME compare_default_side_by_side
+  COMMAND bash ${here}/compare_image.sh
+    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
+    ${HUMAN_DATA_DIR}/default.json ${out}/compare_default_front.png
+    ${here}/baselines/compare_default_front.png --view front --size 1500x800)
+add_test(NAME compare_default_json_has_every_surface
+  COMMAND bash ${here}/expect_exit.sh 0
+    "\"subdivision-interpolating\": \\{" --
+    $<TARGET_FILE:human> compare --json --repeat 1 ${HUMAN_DATA_DIR}/default.json)
+add_test(NAME compare_bad_file_exits_2_naming_it
+  COMMAND bash ${here}/expect_exit.sh 2 "truncated\\.json" --
+    $<TARGET_FILE:human> compare ${here}/data/truncated.json)
+add_test(NAME render_subdivision_smoothing
+  COMMAND bash ${here}/expect_exit.sh 0 "" --not "." --
+    env -u DISPLAY $<TARGET_FILE:human> render ${HUMAN_DATA_DIR}/default.json
+    -o ${out}/default_subdivision.png --smoothing subdivision-interpolating --view front
+    --size 400x600)
+add_test(NAME render_bad_smoothing_exits_2
+  COMMAND bash ${here}/expect_exit.sh 2 "smoothing" --
+    $<TARGET_FILE:human> render ${HUMAN_DATA_DIR}/default.json -o ${out}/never.png
+    --smoothing catmull-clark)
+set_tests_properties(compare_default_side_by_side render_subdivision_smoothing
+  PROPERTIES TIMEOUT 180 LABELS "regression;render")
+set_tests_properties(compare_default_json_has_every_surface compare_bad_file_exits_2_naming_it
+  render_bad_smoothing_exits_2 PROPERTIES TIMEOUT 60 LABELS "regression;cli")

@@ -59,7 +59,7 @@ class SubdivisionSurface {
     bool topologyBuilt = false;  ///< the refiner and stencils were (re)made by this build
     int cageVertices = 0, cageFaces = 0;
     int64_t stencilWeights = 0;  ///< control-point weights over all vertex stencils
-    double topologySeconds = 0;  ///< refiner, limit stencils and (interpolating) factorisation
+    double topologySeconds = 0;  ///< the last topology made: refiner, stencils, factorisation
     double solveSeconds = 0;     ///< interpolating only: the cage solve
     double evaluateSeconds = 0;  ///< applying the stencils: positions, derivatives, normals
     double maxResidual = 0;      ///< interpolating only: largest |limit - control point|
