@@ -47,3 +47,8 @@ if(TARGET joint_figures AND TARGET human_image_compare)
   set_tests_properties(knee_figures_6_3_6_4_6_5_match_baselines
     PROPERTIES TIMEOUT 180 LABELS "regression;render")
 endif()
+
+add_executable(bench_subdivision bench/bench_subdivision.cpp unit/test_models.cpp)
+target_include_directories(bench_subdivision PRIVATE unit)
+target_link_libraries(bench_subdivision PRIVATE human_core benchmark::benchmark)
+target_compile_definitions(bench_subdivision PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
