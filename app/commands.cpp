@@ -21,9 +21,20 @@ namespace {
 
 // Loads and validates, then shapes each joint that has standard shapes at the model's posture
 // (thesis 4.3.3); a ModelError from the loader gets the file name in front.
-human::Body load(const std::string& path) {
+human::Body load(const std::string& path, const std::vector<PoseOverride>& poses = {}) {
   try {
     human::Body body = human::loadBody(path);
+    for (const PoseOverride& p : poses) {
+      const int s = body.find(p.segment);
+      if (s < 0) throw human::ModelError("no segment named \"" + p.segment + "\"");
+      const human::ClampReport r =
+          body.setPose(s, Eigen::Vector3d(p.degrees[0], p.degrees[1], p.degrees[2]) * (M_PI / 180));
+      for (const auto& c : r.items) {
+        std::fprintf(stderr, "human: %s: %s %s %g degrees is outside its limits, set to %g\n",
+                     path.c_str(), p.segment.c_str(), "rx\0ry\0rz" + 3 * c.axis,
+                     c.requested * 180 / M_PI, c.applied * 180 / M_PI);
+      }
+    }
     const std::vector<human::JointShapes> shapes = human::loadBodyJointShapes(body, path);
     for (const human::ShapeClamp& c : human::applyJointShapes(body, shapes)) {
       std::fprintf(stderr,
@@ -71,7 +82,9 @@ Counts count(const human::Body& body) {
 
 }  // namespace
 
-human::Body loadModel(const std::string& path) { return load(path); }
+human::Body loadModel(const std::string& path, const std::vector<PoseOverride>& poses) {
+  return load(path, poses);
+}
 
 int runRender(const RenderArgs& args) {
   const human::Body body = load(args.model);

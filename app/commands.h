@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "human/body.h"
 
@@ -32,8 +33,15 @@ struct InfoArgs {
 };
 int runInfo(const InfoArgs& args);
 
+/// A posture angle set on the command line: a segment's rx, ry, rz in degrees.
+struct PoseOverride {
+  std::string segment;
+  double degrees[3] = {0, 0, 0};
+};
+
 struct CompareArgs {
   std::string model;
+  std::vector<PoseOverride> poses;  ///< applied after loading, before the joints are shaped
   int samples = 9;
   int repeat = 21;  ///< timed builds of each surface; the median is reported
   bool json = false, markdown = false;
@@ -45,7 +53,8 @@ struct CompareArgs {
 /// human compare: the cardinal and the subdivision surfaces of one model, measured.
 int runCompare(const CompareArgs& args);
 
-/// Loads and validates a model file; errors name the file.
-human::Body loadModel(const std::string& path);
+/// Loads and validates a model file, sets the given postures, and shapes the joints that have
+/// standard shapes; errors name the file.
+human::Body loadModel(const std::string& path, const std::vector<PoseOverride>& poses = {});
 
 }  // namespace human::app

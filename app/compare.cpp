@@ -90,7 +90,7 @@ std::vector<double> distancesTo(const Mesh& mesh, const Mesh& reference, int cha
 }  // namespace
 
 int runCompare(const CompareArgs& args) {
-  const Body body = loadModel(args.model);
+  const Body body = loadModel(args.model, args.poses);
   const int repeat = std::max(args.repeat, 1);
 
   Tessellator cardinal(args.samples);

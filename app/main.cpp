@@ -1,7 +1,9 @@
 // human: the command line of the human surface modeller (thesis: Chung 1987).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include "commands.h"
@@ -27,6 +29,34 @@ std::string parseSize(const std::string& text, int& width, int& height) {
   width = w;
   height = h;
   return "";
+}
+
+// "right_shank=80" or "right_shank=80,0,5" -> a pose override; std::invalid_argument otherwise.
+human::app::PoseOverride parsePose(const std::string& text) {
+  human::app::PoseOverride p;
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw std::invalid_argument("pose must look like right_shank=80 or right_shank=80,0,5");
+  }
+  p.segment = text.substr(0, eq);
+  std::string rest = text.substr(eq + 1);
+  for (int k = 0; k < 3 && !rest.empty(); ++k) {
+    const size_t comma = rest.find(',');
+    const std::string number = rest.substr(0, comma);
+    size_t used = 0;
+    try {
+      p.degrees[k] = std::stod(number, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != number.size() || !std::isfinite(p.degrees[k])) {
+      throw std::invalid_argument("pose angle \"" + number + "\" is not a number of degrees");
+    }
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    if (comma != std::string::npos && rest.empty()) throw std::invalid_argument("pose ends in ,");
+  }
+  if (!rest.empty()) throw std::invalid_argument("pose has more than three angles");
+  return p;
 }
 
 int run(int argc, char** argv) {
@@ -97,6 +127,24 @@ int run(int argc, char** argv) {
       "Measure the cardinal surface against the Catmull-Clark surfaces of the same control net: "
       "control-point and surface distances, areas and volumes per segment, and build times");
   compareCmd->add_option("model", compare.model, "Model file (JSON)")->required();
+  compareCmd
+      ->add_option_function<std::vector<std::string>>(
+          "--pose",
+          [&compare](const std::vector<std::string>& items) {
+            for (const std::string& item : items) compare.poses.push_back(parsePose(item));
+          },
+          "Set a segment's posture first: SEGMENT=RX[,RY[,RZ]] in degrees (repeatable); a knee "
+          "at the thesis's joint angle A has RX = 180 - A")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            try {
+              parsePose(s);
+              return std::string();
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+          },
+          "SEGMENT=RX[,RY[,RZ]]"));
   compareCmd->add_option("--samples", compare.samples, "Samples per patch edge")
       ->check(CLI::Range(2, 64))
       ->capture_default_str();

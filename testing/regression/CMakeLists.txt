@@ -112,6 +112,15 @@ add_test(NAME compare_default_json_has_every_surface
 add_test(NAME compare_bad_file_exits_2_naming_it
   COMMAND bash ${here}/expect_exit.sh 2 "truncated\\.json" --
     $<TARGET_FILE:human> compare ${here}/data/truncated.json)
+add_test(NAME compare_bad_pose_exits_2
+  COMMAND bash ${here}/expect_exit.sh 2 "not a number of degrees" --
+    $<TARGET_FILE:human> compare ${HUMAN_DATA_DIR}/leg.json --pose right_shank=8x)
+add_test(NAME compare_pose_of_unknown_segment_exits_2
+  COMMAND bash ${here}/expect_exit.sh 2 "no segment named \"no_such\"" --
+    $<TARGET_FILE:human> compare ${HUMAN_DATA_DIR}/leg.json --pose no_such=80)
+add_test(NAME compare_knee_at_100_degrees
+  COMMAND bash ${here}/expect_exit.sh 0 "^right_shank +0\\.00 " --
+    $<TARGET_FILE:human> compare ${HUMAN_DATA_DIR}/leg.json --pose right_shank=80 --repeat 1)
 add_test(NAME render_subdivision_smoothing
   COMMAND bash ${here}/expect_exit.sh 0 "" --not "." --
     env -u DISPLAY $<TARGET_FILE:human> render ${HUMAN_DATA_DIR}/default.json
@@ -124,4 +133,5 @@ add_test(NAME render_bad_smoothing_exits_2
 set_tests_properties(compare_default_side_by_side render_subdivision_smoothing
   PROPERTIES TIMEOUT 180 LABELS "regression;render")
 set_tests_properties(compare_default_json_has_every_surface compare_bad_file_exits_2_naming_it
+  compare_bad_pose_exits_2 compare_pose_of_unknown_segment_exits_2 compare_knee_at_100_degrees
   render_bad_smoothing_exits_2 PROPERTIES TIMEOUT 60 LABELS "regression;cli")
