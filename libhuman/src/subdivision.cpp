@@ -177,7 +177,7 @@ struct SubdivisionSurface::Impl {
     stats.cageFaces = faces;
     stats.stencilWeights = static_cast<int64_t>(stencils.index.size());
 
-    if (interpolating) {
+    if (interpolating && vertices > 0) {
       // Row k: the limit point at cage vertex k's control point as weights of the cage.
       std::vector<Eigen::Triplet<double>> entries;
       for (int k = 0; k < vertices; ++k) {
@@ -307,6 +307,7 @@ struct SubdivisionSurface::Impl {
 
   // Positions, derivatives and normals of every vertex from its stencil.
   void evaluate() {
+    if (cage.empty()) return;  // a body without rings has no surface
     const int count = static_cast<int>(stencils.offset.size()) - 1;
     const int* offset = stencils.offset.data();
     const int* indices = stencils.index.data();
@@ -381,7 +382,7 @@ const Mesh& SubdivisionSurface::build(const Body& body) {
       for (int j = 0; j < (cc.pole(i) ? 1 : cc.n); ++j) d.control[cc.vertex(i, j)] = t.at(i, j);
     }
   }
-  if (d.interpolating) {
+  if (d.interpolating && !d.control.empty()) {
     const auto t = Clock::now();
     const int n = static_cast<int>(d.control.size());
     const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> rhs(

@@ -346,6 +346,7 @@ TEST(Subdivision, RejectsABadBodyLikeTheCardinalPath) {
   b.segment(0).rings[2].points[0].x() = std::nan("");
   SubdivisionSurface sub(5);
   EXPECT_THROW(sub.build(b), ModelError);
+  EXPECT_THROW(sub.build(Body()), ModelError);
   EXPECT_THROW(SubdivisionSurface(1), std::invalid_argument);
 }
 
