@@ -209,6 +209,45 @@ TEST(Subdivision, PolesCloseTheTubeOnItsAxis) {
   }
 }
 
+// The pole triangles are sampled through their three quad sub-faces. On a circular tube each
+// cap must come out symmetric: the same in every triangle (n-fold), the same at t and 1 - t
+// inside a triangle (where two sub-faces of opposite orientation meet), and growing steadily
+// away from the pole along every meridian.
+TEST(Subdivision, PoleCapsAreSymmetricAndGrowFromThePole) {
+  for (int n : {4, 5, 6, 8}) {
+    const Body b = models::straightTube(8, n, 0.5, 3, true);
+    SubdivisionSurface sub(9);
+    const Mesh& m = sub.build(b);
+    const int T = 8, cols = n * T;
+    std::vector<std::vector<int>> at(T + 1, std::vector<int>(cols, -1));
+    for (size_t v = 0; v < m.positions.size(); ++v) {
+      if (m.uv[v].x() > 1) continue;
+      const long r = std::lround(m.uv[v].x() * T), c = std::lround(m.uv[v].y() * T);
+      at[r][c] = static_cast<int>(v);
+    }
+    auto radius = [&](int r, int c) {
+      const Vector3d& p = m.positions[at[r][((c % cols) + cols) % cols]];
+      return std::hypot(p.x(), p.y());
+    };
+    auto z = [&](int r, int c) { return m.positions[at[r][((c % cols) + cols) % cols]].z(); };
+    double asymmetry = 0;
+    for (int r = 1; r <= T; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        ASSERT_GE(at[r][c], 0) << "row " << r << " column " << c;
+        const int j = c / T, k = c % T;
+        asymmetry = std::max(asymmetry, std::abs(radius(r, c) - radius(r, c + T)));
+        asymmetry = std::max(asymmetry, std::abs(radius(r, c) - radius(r, j * T + T - k)));
+        asymmetry = std::max(asymmetry, std::abs(z(r, c) - z(r, j * T + T - k)));
+        if (r > 1) {
+          EXPECT_GT(radius(r, c), radius(r - 1, c)) << "n " << n << " row " << r << " col " << c;
+          EXPECT_GT(z(r, c), z(r - 1, c)) << "n " << n << " row " << r << " col " << c;
+        }
+      }
+    }
+    EXPECT_LT(asymmetry, 1e-12) << "n " << n;
+  }
+}
+
 TEST(Subdivision, KeepsTheCardinalLayout) {
   const Body b = loadBody(models::defaultFigurePath());
   Tessellator card(9);
