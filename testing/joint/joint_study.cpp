@@ -15,7 +15,7 @@ constexpr double kDeg = M_PI / 180;
 
 // The rules' constants, chosen by measuring the knee's sweep (joint_study try DATA knee).
 constexpr double kReach = 0.8;      // rings within this fraction of the parent's length move
-constexpr double kMargin = 0.01;    // kept from the bisecting plane, fraction of a 0.43 m thigh
+constexpr double kMargin = 0.01;    // metres kept from the bisecting plane, at full flexion
 constexpr double kTilt = 1.0;       // of the half angle, at the joint
 constexpr double kMove = 0.35;      // how far the rings move toward a closed joint
 constexpr double kMaxSy = 1.3;      // sy's growth with the tilt
@@ -38,7 +38,7 @@ double polygonArea(const std::vector<Eigen::Vector2d>& p, double sx, double sy) 
 // segment's own frame, where the joint is at `joint` and the bisecting plane has normal `nb`
 // pointing from the parent into the child.
 void shapeSide(Segment& s, int side, const Eigen::Vector3d& joint, const Eigen::Vector3d& nb,
-               double halfAngle, double reach, double margin) {
+               double halfAngle, double reach, double margin, double outer) {
   const double closing = std::min(1.0, std::abs(halfAngle) / (80 * kDeg));
   for (Ring& r : s.rings) {
     if (r.sx == 0 && r.sy == 0) continue;  // poles stay where they are
@@ -83,7 +83,8 @@ void shapeSide(Segment& s, int side, const Eigen::Vector3d& joint, const Eigen::
     }
     if (!moved) continue;
     // Give the area back: first sideways (sx; flesh pressed between thigh and calf spreads to
-    // the sides), then on the outer side of the bend (the front, +y), each within a bound so
+    // the sides), then on the outer side of the bend (`outer`: the sign of its y), each within
+    // a bound so
     // that a deeply cut ring does not balloon.
     const double after = polygonArea(r.points, r.sx, r.sy);
     if (after <= 0) continue;
@@ -93,13 +94,13 @@ void shapeSide(Segment& s, int side, const Eigen::Vector3d& joint, const Eigen::
     // The area is linear in the stretch f of the front's y: solve for what is still missing.
     std::vector<Eigen::Vector2d> stretched = r.points;
     for (auto& p : stretched) {
-      if (p.y() > 0) p.y() *= 2;
+      if (p.y() * outer > 0) p.y() *= 2;
     }
     const double slope = polygonArea(stretched, r.sx, r.sy) - now;
     if (slope <= 0) continue;
     const double f = std::clamp(1 + (before - now) / slope, 1.0, kMaxFront);
     for (auto& p : r.points) {
-      if (p.y() > 0) p.y() *= f;
+      if (p.y() * outer > 0) p.y() *= f;
     }
   }
 }
@@ -119,9 +120,13 @@ void shapeJoint(Body& body, const JointSpec& spec, double flexion) {
   const Eigen::Vector3d nbChild(0, std::sin(a), std::cos(a));
   // The margin grows as the joint closes: a straight limb is left as it is.
   const double closing = std::min(1.0, half / (80 * kDeg));
-  const double reach = kReach * L, margin = closing * kMargin * L / 0.43;
-  shapeSide(parent, -1, Eigen::Vector3d(0, 0, L), nbParent, a, reach, margin);
-  shapeSide(child, +1, Eigen::Vector3d::Zero(), nbChild, -a, reach * child.length / L, margin);
+  const double reach = kReach * L, margin = closing * kMargin;
+  // The outer side of the bend, where a cut ring gives back its area: +y for a knee, -y for an
+  // elbow.
+  const double outer = spec.flexionSign;
+  shapeSide(parent, -1, Eigen::Vector3d(0, 0, L), nbParent, a, reach, margin, outer);
+  shapeSide(child, +1, Eigen::Vector3d::Zero(), nbChild, -a, reach * child.length / L, margin,
+            outer);
 }
 
 JointShapes makeStandards(const Body& raw, const JointSpec& spec) {

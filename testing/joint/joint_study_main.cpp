@@ -169,11 +169,15 @@ int main(int argc, char** argv) {
       const JointSpec& spec = knee ? kKnee : kElbow;
       const Body b = loadBody(dir + (knee ? "/leg.json" : "/arm.json"));
       const JointShapes js = makeStandards(b, spec);
-      for (const SweepRow& r : sweep(b, spec, &js, spec.standardsDeg.back(), 40)) {
-        std::printf("standard at %3.0f: %s\n", 180 - r.flexionDeg, cell(r).c_str());
+      for (const SweepRow& r : sweep(b, spec, &js, spec.standardsDeg.back(), 5)) {
+        for (double d : spec.standardsDeg) {
+          if (std::abs(d - r.flexionDeg) < 1e-9) {
+            std::printf("standard at %3.0f: %s\n", 180 - r.flexionDeg, cell(r).c_str());
+          }
+        }
       }
       // Where the worst standard cuts itself: the rings (u) of the triangles, in the region body.
-      for (double deg : {120.0, 160.0}) {
+      for (double deg : {spec.standardsDeg[3], spec.standardsDeg[4]}) {
         Body p = b;
         p.segment(p.find(spec.child)).pose.x() = spec.flexionSign * deg * M_PI / 180;
         js.apply(p);

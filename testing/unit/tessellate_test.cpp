@@ -6,6 +6,7 @@
 #include <random>
 
 #include "human/io.h"
+#include "human/shapes.h"
 #include "test_models.h"
 
 using namespace human;
@@ -248,6 +249,32 @@ TEST(Incremental, ChangingThePointCountRebuildsEverything) {
   const Mesh& m = inc.update(b);
   EXPECT_TRUE(inc.stats().full);
   EXPECT_EQ(measure(m).boundaryEdges, 0);
+}
+
+TEST(DefaultFigure, HasNoFoldedTriangles) {
+  // A folded triangle faces against the analytic normals of its own corners. The default
+  // figure, with its knees and elbows shaped, has none standing, with both knees bent to 115
+  // degrees, or with an elbow bent to 90. (Known exceptions, in the README: at 150 degrees of
+  // knee flexion two triangles of a few square millimetres fold where the left hip meets the
+  // thigh, and at 40 degrees of elbow flexion two of 0.2 square millimetres at the elbow.)
+  const std::pair<double, double> poses[] = {{0, 0}, {0.7, 0}, {1.4, -1.4}, {2.0, -M_PI / 2}};
+  for (const auto& [knee, elbow] : poses) {
+    Body b = loadBody(models::defaultFigurePath());
+    b.segment(b.find("right_shank")).pose.x() = knee;
+    b.segment(b.find("left_shank")).pose.x() = knee;
+    b.segment(b.find("right_forearm")).pose.x() = elbow;
+    b.segment(b.find("left_forearm")).pose.x() = elbow;
+    applyJointShapes(b, loadBodyJointShapes(b, models::defaultFigurePath()));
+    Tessellator tess(9);
+    const Mesh& m = tess.build(b);
+    int folded = 0;
+    for (const auto& t : m.triangles) {
+      const Vector3d n =
+          (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]);
+      if (n.dot(m.normals[t[0]] + m.normals[t[1]] + m.normals[t[2]]) < 0) ++folded;
+    }
+    EXPECT_EQ(folded, 0) << "knees " << knee << " rad, elbows " << elbow << " rad";
+  }
 }
 
 TEST(DefaultFigure, EveryChainIsClosedWithOutwardNormals) {
