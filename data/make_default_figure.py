@@ -174,7 +174,9 @@ segments = [
         ring(0.100, 0.014, 0.008),
         ring(0.108, 0.01, 0.01, pole=True),
     ]),
-    ("right_hip", "pelvis", ROOT, R_HIP, [1, 0, 0], [
+    # y forward, as the thigh's, so that the points of the hip's rings line up with the thigh's
+    # and the tube does not wring where they meet.
+    ("right_hip", "pelvis", ROOT, R_HIP, FWD, [
         ring(0.005, 0.03, 0.03, pole=True),
         ring(0.020, 0.025, 0.025),
         ring(0.035, 0.030, 0.030),

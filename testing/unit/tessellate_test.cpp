@@ -255,7 +255,7 @@ TEST(DefaultFigure, HasNoFoldedTriangles) {
   // A folded triangle faces against the analytic normals of its own corners. The default
   // figure, with its knees and elbows shaped, has none standing, with both knees bent to 115
   // degrees, or with an elbow bent to 90. (Known exceptions, in the README: at 150 degrees of
-  // knee flexion two triangles of a few square millimetres fold where the left hip meets the
+  // knee flexion two triangles of a few square millimetres fold where a hip meets its
   // thigh, and at 40 degrees of elbow flexion two of 0.2 square millimetres at the elbow.)
   const std::pair<double, double> poses[] = {{0, 0}, {0.7, 0}, {1.4, -1.4}, {2.0, -M_PI / 2}};
   for (const auto& [knee, elbow] : poses) {
