@@ -3,11 +3,14 @@ add_library(human_core
   src/basis.cpp
   src/body.cpp
   src/compare.cpp
+  src/editor.cpp
+  src/grid.cpp
   src/json.cpp
   src/io.cpp
   src/mesh.cpp
   src/shapes.cpp
   src/shapes_io.cpp
+  src/slots.cpp
   src/subdivision.cpp
   src/tessellate.cpp
 )

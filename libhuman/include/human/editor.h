@@ -1,0 +1,128 @@
+// Interactive editing of a body (thesis 3.4.2, 5.2, 7.2): every change is an undoable command,
+// mirrored segments follow their source, and a posture change runs the shape hook.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "human/body.h"
+
+namespace human {
+
+/// The body being edited and its history. Each edit either belongs to the command opened by
+/// begin() (a mouse drag: begin at the press, end at the release) or is a command of its own.
+/// A command keeps copies of exactly the segments it changed, before and after, so undo and redo
+/// restore them bit for bit.
+class Editor {
+ public:
+  explicit Editor(Body body);
+
+  const Body& body() const { return body_; }
+  /// Increases with every change of the body (edits, undo, redo).
+  uint64_t revision() const { return revision_; }
+  /// Increases when the ring or point counts change (insert or delete a ring, load a shape).
+  uint64_t topologyRevision() const { return topologyRevision_; }
+
+  // --- commands -------------------------------------------------------------------------------
+  /// Opens a command; edits until the matching end() form one undo step. Calls nest.
+  void begin(const std::string& label);
+  /// Closes the command. Returns true when it changed something (and so was recorded).
+  bool end();
+  /// Closes the command and puts back everything it changed; nothing is recorded.
+  void cancel();
+  bool inCommand() const { return depth_ > 0; }
+
+  bool undo();
+  bool redo();
+  int undoSteps() const { return static_cast<int>(undo_.size()); }
+  int redoSteps() const { return static_cast<int>(redo_.size()); }
+  /// Label of the step undo() (redo()) would take back (do again), or "".
+  std::string undoLabel() const;
+  std::string redoLabel() const;
+
+  // --- posture --------------------------------------------------------------------------------
+  /// Sets a segment's posture angles (radians), clamped to its joint limits.
+  ClampReport setPose(int segment, const Eigen::Vector3d& angles);
+  /// Adds `delta` (radians) to a segment's posture angles, clamped to its joint limits.
+  ClampReport rotateJoint(int segment, const Eigen::Vector3d& delta);
+  /// The placement of the whole figure (MOVE OBJECT).
+  void setRoot(const Eigen::Isometry3d& root);
+  /// Every segment's posture and the root, by segment name; unknown names are an error.
+  void applyPosture(const std::map<std::string, Eigen::Vector3d>& poses,
+                    const Eigen::Isometry3d& root);
+
+  /// When on, a posture change of one side is applied mirrored (rx, -ry, -rz) to its partner.
+  void setMirrorPosture(bool on) { mirrorPosture_ = on; }
+  bool mirrorPosture() const { return mirrorPosture_; }
+  /// The segment that mirrors `segment`, or the one it mirrors; -1 when it has no partner.
+  int mirrorPartner(int segment) const;
+
+  /// Called with the body and the segment whose joint turned, after every posture change
+  /// (the hook of thesis 4.3.3 for SHAPE(orientation), issue 3). Empty by default.
+  using ShapeHook = std::function<void(Body&, int segment)>;
+  void setShapeHook(ShapeHook hook) { shapeHook_ = std::move(hook); }
+
+  // --- shape (a mirrored segment's edit goes to its source, mirrored; both follow) ------------
+  /// DRAG POINT: moves point j of ring r by `delta` given in the segment's frame. Points live in
+  /// their ring's plane, so the part of `delta` along the ring's normal is dropped.
+  bool movePoint(int segment, int ring, int point, const Eigen::Vector3d& delta);
+  /// MOVE RING: moves the ring's centre along the segment, tilts it, scales its depth (sy).
+  bool moveRing(int segment, int ring, double dtz, double dtilt, double syFactor);
+  /// CHANGE RING: expands (sx and sy), twists, and scales the width (sx) alone.
+  bool changeRing(int segment, int ring, double expandFactor, double dtwist, double sxFactor);
+  /// CHANGE SEGMENT: longer/shorter (the rings keep their places relative to the length),
+  /// fatter/thinner (every ring's sx and sy) and deeper/flatter (every ring's sy).
+  bool changeSegment(int segment, double lengthFactor, double girthFactor, double depthFactor);
+  /// Inserts a ring half way between ring r and ring r + 1 of the segment (between r - 1 and r
+  /// when r is the last), on the surface's vertical curves, so the surface barely changes.
+  bool insertRing(int segment, int ring);
+  /// Deletes a ring; refused when its chain would keep fewer than 4 rings.
+  bool deleteRing(int segment, int ring);
+  /// Replaces the rings of the named segments (SHAPE I/O); refused when the result is invalid.
+  bool applyRings(const std::map<std::string, std::vector<Ring>>& rings);
+
+  /// Why the last refused edit was refused ("" after a successful one).
+  const std::string& message() const { return message_; }
+
+  /// True when every number in the body is finite.
+  static bool allFinite(const Body& body);
+  /// True when two segments hold the same parameters exactly (bit for bit).
+  static bool sameSegment(const Segment& a, const Segment& b);
+
+ private:
+  struct Command {
+    std::string label;
+    std::vector<std::pair<int, Segment>> before, after;
+    Eigen::Isometry3d rootBefore, rootAfter;
+    bool rootChanged = false;
+    bool topology = false;
+  };
+  // Edits outside a command are wrapped in one of their own.
+  class Scope;
+
+  int source(int segment) const;
+  void touched(bool topology = false);
+  bool refuse(const std::string& why);
+  void afterPosture(int segment);
+  void apply(const Command& c, bool forward);
+  // Puts a segment back when a change left one of its rings invalid.
+  bool keepValid(int segment, const Segment& before);
+  // After a shape edit of a source segment: validity, the mirrors, the revision.
+  bool finishShape(int segment, const Segment& before, bool topology = false);
+
+  Body body_;
+  Body snapshot_;  // the body when the open command began
+  std::string label_;
+  int depth_ = 0;
+  bool topologyInCommand_ = false;
+  std::vector<Command> undo_, redo_;
+  uint64_t revision_ = 0, topologyRevision_ = 0;
+  bool mirrorPosture_ = false;
+  ShapeHook shapeHook_;
+  std::string message_;
+};
+
+}  // namespace human

@@ -1,0 +1,493 @@
+#include "human/editor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "human/tessellate.h"
+
+namespace human {
+namespace {
+
+// Ranges that keep every edit inside numbers a body can be surfaced with; a user who runs into
+// one is far outside any human shape.
+constexpr double kMinLength = 0.005, kMaxLength = 5;  // m
+constexpr double kMaxScale = 20;
+constexpr double kMaxOffset = 5;  // m, for tz and point coordinates
+constexpr double kMaxTilt = 85 * M_PI / 180;
+
+double wrapAngle(double a) {
+  a = std::remainder(a, 2 * M_PI);  // in [-pi, pi]
+  return a == -M_PI ? M_PI : a;
+}
+
+bool sameLimit(const Limit& a, const Limit& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (a->first == b->first && a->second == b->second);
+}
+
+bool sameRing(const Ring& a, const Ring& b) {
+  return a.tz == b.tz && a.tilt == b.tilt && a.twist == b.twist && a.sx == b.sx && a.sy == b.sy &&
+         a.points == b.points;
+}
+
+// The mirror image (x -> -x) of a list of rings, as Body::syncMirrors makes it; its own inverse.
+std::vector<Ring> mirrored(std::vector<Ring> rings) {
+  for (Ring& r : rings) {
+    r.twist = -r.twist;
+    const std::vector<Eigen::Vector2d> p = r.points;
+    const int n = static_cast<int>(p.size());
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector2d& q = p[(n - j) % n];
+      r.points[j] = Eigen::Vector2d(-q.x(), q.y());
+    }
+  }
+  return rings;
+}
+
+// The chain holding a segment and the position of its first ring in the chain's table.
+bool findChain(const Body& body, int segment, Chain& out, int& firstRing) {
+  for (Chain& c : body.chains()) {
+    for (size_t k = 0; k < c.rings.size(); ++k) {
+      if (c.rings[k].segment == segment) {
+        firstRing = static_cast<int>(k);
+        out = std::move(c);
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+class Editor::Scope {
+ public:
+  Scope(Editor& e, const std::string& label) : e_(e) { e_.begin(label); }
+  ~Scope() { e_.end(); }
+  Scope(const Scope&) = delete;
+  Scope& operator=(const Scope&) = delete;
+
+ private:
+  Editor& e_;
+};
+
+Editor::Editor(Body body) : body_(std::move(body)) {}
+
+// --- commands ---------------------------------------------------------------------------------
+
+void Editor::begin(const std::string& label) {
+  if (depth_++ > 0) return;
+  snapshot_ = body_;
+  label_ = label;
+  topologyInCommand_ = false;
+}
+
+bool Editor::end() {
+  if (depth_ == 0 || --depth_ > 0) return false;
+  Command c;
+  c.label = label_;
+  for (int i = 0; i < body_.size(); ++i) {
+    if (!sameSegment(body_.segment(i), snapshot_.segment(i))) {
+      c.before.emplace_back(i, snapshot_.segment(i));
+      c.after.emplace_back(i, body_.segment(i));
+    }
+  }
+  c.rootBefore = snapshot_.root;
+  c.rootAfter = body_.root;
+  c.rootChanged = !(snapshot_.root.matrix() == body_.root.matrix());
+  c.topology = topologyInCommand_;
+  snapshot_ = Body();
+  if (c.before.empty() && !c.rootChanged) return false;
+  undo_.push_back(std::move(c));
+  redo_.clear();
+  return true;
+}
+
+void Editor::cancel() {
+  if (depth_ == 0) return;
+  depth_ = 0;
+  for (int i = 0; i < body_.size(); ++i) {
+    if (!sameSegment(body_.segment(i), snapshot_.segment(i))) {
+      body_.segment(i) = snapshot_.segment(i);
+    }
+  }
+  body_.root = snapshot_.root;
+  snapshot_ = Body();
+  touched(topologyInCommand_);
+}
+
+void Editor::apply(const Command& c, bool forward) {
+  for (const auto& [i, s] : forward ? c.after : c.before) body_.segment(i) = s;
+  if (c.rootChanged) body_.root = forward ? c.rootAfter : c.rootBefore;
+  touched(c.topology);
+}
+
+bool Editor::undo() {
+  if (depth_ > 0) {
+    depth_ = 1;
+    end();
+  }
+  if (undo_.empty()) return false;
+  apply(undo_.back(), false);
+  redo_.push_back(std::move(undo_.back()));
+  undo_.pop_back();
+  return true;
+}
+
+bool Editor::redo() {
+  if (depth_ > 0 || redo_.empty()) return false;
+  apply(redo_.back(), true);
+  undo_.push_back(std::move(redo_.back()));
+  redo_.pop_back();
+  return true;
+}
+
+std::string Editor::undoLabel() const { return undo_.empty() ? "" : undo_.back().label; }
+std::string Editor::redoLabel() const { return redo_.empty() ? "" : redo_.back().label; }
+
+void Editor::touched(bool topology) {
+  ++revision_;
+  if (topology) {
+    ++topologyRevision_;
+    if (depth_ > 0) topologyInCommand_ = true;
+  }
+}
+
+bool Editor::refuse(const std::string& why) {
+  message_ = why;
+  return false;
+}
+
+bool Editor::keepValid(int segment, const Segment& before) {
+  try {
+    for (size_t r = 0; r < body_.segment(segment).rings.size(); ++r) {
+      body_.validateRing(segment, static_cast<int>(r));
+    }
+  } catch (const ModelError& e) {
+    body_.segment(segment) = before;
+    return refuse(e.what());
+  }
+  message_.clear();
+  return true;
+}
+
+// --- posture ----------------------------------------------------------------------------------
+
+int Editor::mirrorPartner(int segment) const {
+  if (segment < 0 || segment >= body_.size()) return -1;
+  if (body_.segment(segment).mirrorOf >= 0) return body_.segment(segment).mirrorOf;
+  for (int k = 0; k < body_.size(); ++k) {
+    if (body_.segment(k).mirrorOf == segment) return k;
+  }
+  return -1;
+}
+
+void Editor::afterPosture(int segment) {
+  if (shapeHook_) shapeHook_(body_, segment);
+}
+
+ClampReport Editor::setPose(int segment, const Eigen::Vector3d& angles) {
+  if (segment < 0 || segment >= body_.size() || !angles.allFinite()) {
+    refuse("no such segment, or angles that are not finite");
+    return {};
+  }
+  Scope scope(*this, "move joint");
+  // An angle without limits is kept in (-180, 180] degrees; the rotation is the same.
+  Eigen::Vector3d a = angles;
+  for (int k = 0; k < 3; ++k) {
+    if (!body_.segment(segment).limits[k]) a[k] = wrapAngle(a[k]);
+  }
+  ClampReport report = body_.setPose(segment, a);
+  afterPosture(segment);
+  const int partner = mirrorPartner(segment);
+  if (mirrorPosture_ && partner >= 0) {
+    const Eigen::Vector3d& p = body_.segment(segment).pose;
+    const ClampReport more = body_.setPose(partner, Eigen::Vector3d(p.x(), -p.y(), -p.z()));
+    report.items.insert(report.items.end(), more.items.begin(), more.items.end());
+    afterPosture(partner);
+  }
+  message_.clear();
+  touched();
+  return report;
+}
+
+ClampReport Editor::rotateJoint(int segment, const Eigen::Vector3d& delta) {
+  if (segment < 0 || segment >= body_.size()) {
+    refuse("no such segment");
+    return {};
+  }
+  return setPose(segment, body_.segment(segment).pose + delta);
+}
+
+void Editor::setRoot(const Eigen::Isometry3d& root) {
+  if (!root.matrix().allFinite()) {
+    refuse("the placement is not finite");
+    return;
+  }
+  Scope scope(*this, "move object");
+  body_.root = root;
+  message_.clear();
+  touched();
+}
+
+void Editor::applyPosture(const std::map<std::string, Eigen::Vector3d>& poses,
+                          const Eigen::Isometry3d& root) {
+  for (const auto& [name, angles] : poses) {
+    if (body_.find(name) < 0) {
+      refuse("the posture names a segment '" + name + "' that the model does not have");
+      return;
+    }
+    if (!angles.allFinite()) {
+      refuse("the posture of '" + name + "' is not finite");
+      return;
+    }
+  }
+  if (!root.matrix().allFinite()) {
+    refuse("the posture's root placement is not finite");
+    return;
+  }
+  Scope scope(*this, "load posture");
+  for (const auto& [name, angles] : poses) {
+    const int i = body_.find(name);
+    body_.setPose(i, angles);
+    afterPosture(i);
+  }
+  body_.root = root;
+  message_.clear();
+  touched();
+}
+
+// --- shape ------------------------------------------------------------------------------------
+
+int Editor::source(int segment) const {
+  const int m = body_.segment(segment).mirrorOf;
+  return m >= 0 ? m : segment;
+}
+
+bool Editor::finishShape(int segment, const Segment& before, bool topology) {
+  if (!keepValid(segment, before)) return false;
+  body_.syncMirrors();
+  touched(topology);
+  return true;
+}
+
+bool Editor::movePoint(int segment, int ring, int point, const Eigen::Vector3d& delta) {
+  if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
+  const int src = source(segment);
+  Segment& s = body_.segment(src);
+  if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
+  Ring& g = s.rings[ring];
+  const int n = static_cast<int>(g.points.size());
+  if (point < 0 || point >= n) return refuse("no such point");
+  if (!delta.allFinite()) return refuse("the motion is not finite");
+  // A mirrored segment's frame is the reflection x -> -x of its source's, and its point j is the
+  // source's point n - j.
+  Eigen::Vector3d d = delta;
+  int j = point;
+  if (src != segment) {
+    d.x() = -d.x();
+    j = (n - point) % n;
+  }
+  // The ring plane's two axes, scaled: least squares drops the part along the normal.
+  const Eigen::Matrix<double, 3, 2> a = g.transform().linear().leftCols<2>();
+  const Eigen::Matrix2d normal = a.transpose() * a;
+  if (std::abs(normal.determinant()) < 1e-12) {
+    return refuse("this ring has no size (a pole): expand it with CHANGE RING first");
+  }
+  const Eigen::Vector2d step = normal.ldlt().solve(a.transpose() * d);
+  Scope scope(*this, "drag point");
+  const Segment before = s;
+  Eigen::Vector2d& p = g.points[j];
+  p = (p + step).cwiseMax(-kMaxOffset).cwiseMin(kMaxOffset);
+  return finishShape(src, before);
+}
+
+bool Editor::moveRing(int segment, int ring, double dtz, double dtilt, double syFactor) {
+  if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
+  const int src = source(segment);
+  Segment& s = body_.segment(src);
+  if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
+  if (!std::isfinite(dtz) || !std::isfinite(dtilt) || !std::isfinite(syFactor) || syFactor < 0) {
+    return refuse("the change is not finite");
+  }
+  Scope scope(*this, "move ring");
+  const Segment before = s;
+  Ring& g = s.rings[ring];
+  // A reflection x -> -x leaves a rotation about x as it is: the tilt needs no change.
+  g.tz = std::clamp(g.tz + dtz, -kMaxOffset, kMaxOffset);
+  g.tilt = std::clamp(g.tilt + dtilt, -kMaxTilt, kMaxTilt);
+  g.sy = std::clamp(g.sy * syFactor, 0.0, kMaxScale);
+  return finishShape(src, before);
+}
+
+bool Editor::changeRing(int segment, int ring, double expandFactor, double dtwist,
+                        double sxFactor) {
+  if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
+  const int src = source(segment);
+  Segment& s = body_.segment(src);
+  if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
+  if (!std::isfinite(expandFactor) || !std::isfinite(dtwist) || !std::isfinite(sxFactor) ||
+      expandFactor < 0 || sxFactor < 0) {
+    return refuse("the change is not finite");
+  }
+  Scope scope(*this, "change ring");
+  const Segment before = s;
+  Ring& g = s.rings[ring];
+  g.sx = std::clamp(g.sx * expandFactor * sxFactor, 0.0, kMaxScale);
+  g.sy = std::clamp(g.sy * expandFactor, 0.0, kMaxScale);
+  g.twist = wrapAngle(g.twist + (src != segment ? -dtwist : dtwist));
+  return finishShape(src, before);
+}
+
+bool Editor::changeSegment(int segment, double lengthFactor, double girthFactor,
+                           double depthFactor) {
+  if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
+  if (!std::isfinite(lengthFactor) || !std::isfinite(girthFactor) || !std::isfinite(depthFactor) ||
+      lengthFactor <= 0 || girthFactor < 0 || depthFactor < 0) {
+    return refuse("the change is not finite");
+  }
+  const int src = source(segment);
+  Segment& s = body_.segment(src);
+  Scope scope(*this, "change segment");
+  const Segment before = s;
+  const double oldLength = s.length;
+  s.length = std::clamp(s.length * lengthFactor, kMinLength, kMaxLength);
+  const double f = oldLength > 0 ? s.length / oldLength : 1;
+  for (Ring& g : s.rings) {
+    g.tz = std::clamp(g.tz * f, -kMaxOffset, kMaxOffset);
+    g.sx = std::clamp(g.sx * girthFactor, 0.0, kMaxScale);
+    g.sy = std::clamp(g.sy * girthFactor * depthFactor, 0.0, kMaxScale);
+  }
+  if (!keepValid(src, before)) return false;
+  // The mirror image has the same proportions: its length follows by the same factor.
+  const int partner = mirrorPartner(src);
+  if (partner >= 0 && partner != src) {
+    Segment& m = body_.segment(partner);
+    m.length = std::clamp(m.length * f, kMinLength, kMaxLength);
+  }
+  body_.syncMirrors();
+  touched();
+  return true;
+}
+
+bool Editor::insertRing(int segment, int ring) {
+  if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
+  const int src = source(segment);
+  Segment& s = body_.segment(src);
+  const int count = static_cast<int>(s.rings.size());
+  if (count < 2) return refuse("a segment needs two rings to insert one between them");
+  if (ring < 0 || ring >= count) return refuse("no such ring");
+  const int a = std::min(ring, count - 2);  // the new ring goes between a and a + 1
+  Chain chain;
+  int first = 0;
+  if (!findChain(body_, src, chain, first)) return refuse("the segment is in no chain");
+  const std::vector<Eigen::Isometry3d> world = body_.worldTransforms();
+  const ChainTable t = chainTable(body_, chain, world);
+  const int ia = first + a;
+  const Ring &ra = s.rings[a], &rb = s.rings[a + 1];
+  Ring g;
+  g.tz = (ra.tz + rb.tz) / 2;
+  g.tilt = (ra.tilt + rb.tilt) / 2;
+  g.twist = wrapAngle(ra.twist + wrapAngle(rb.twist - ra.twist) / 2);
+  const Eigen::Affine3d toRing = (world[src] * g.transform()).inverse();
+  for (int j = 0; j < t.points; ++j) {
+    const Eigen::Vector3d p = cardinalCurve(t.at(ia - 1, j), t.at(ia, j), t.at(ia + 1, j),
+                                            t.at(ia + 2, j), 0.5, body_.tension);
+    const Eigen::Vector3d q = toRing * p;
+    g.points.emplace_back(q.x(), q.y());
+  }
+  Scope scope(*this, "insert ring");
+  const Segment before = s;
+  s.rings.insert(s.rings.begin() + a + 1, std::move(g));
+  return finishShape(src, before, true);
+}
+
+bool Editor::deleteRing(int segment, int ring) {
+  if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
+  const int src = source(segment);
+  Segment& s = body_.segment(src);
+  if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
+  if (s.rings.size() <= 1) return refuse("the last ring of a segment cannot be deleted");
+  Chain chain;
+  int first = 0;
+  if (!findChain(body_, src, chain, first)) return refuse("the segment is in no chain");
+  if (chain.rings.size() <= 4) return refuse("a chain needs at least 4 rings");
+  Scope scope(*this, "delete ring");
+  const Segment before = s;
+  s.rings.erase(s.rings.begin() + ring);
+  return finishShape(src, before, true);
+}
+
+bool Editor::applyRings(const std::map<std::string, std::vector<Ring>>& rings) {
+  for (const auto& entry : rings) {
+    if (body_.find(entry.first) < 0) {
+      return refuse("the shape names a segment '" + entry.first + "' that the model does not have");
+    }
+  }
+  Scope scope(*this, "load shape");
+  std::vector<std::pair<int, Segment>> before;
+  bool topology = false;
+  for (const auto& [name, list] : rings) {
+    const int i = body_.find(name);
+    const int src = source(i);
+    // Rings saved from a mirrored segment are its source's, mirrored back.
+    std::vector<Ring> r = src != i ? mirrored(list) : list;
+    Segment& s = body_.segment(src);
+    before.emplace_back(src, s);
+    topology = topology || r.size() != s.rings.size();
+    for (size_t k = 0; k < r.size() && k < s.rings.size() && !topology; ++k) {
+      topology = r[k].points.size() != s.rings[k].points.size();
+    }
+    s.rings = std::move(r);
+  }
+  Body trial = body_;
+  trial.syncMirrors();
+  try {
+    trial.validate();
+  } catch (const ModelError& e) {
+    for (auto it = before.rbegin(); it != before.rend(); ++it)
+      body_.segment(it->first) = it->second;
+    return refuse(e.what());
+  }
+  body_ = std::move(trial);
+  message_.clear();
+  touched(topology);
+  return true;
+}
+
+bool Editor::allFinite(const Body& body) {
+  if (!body.root.matrix().allFinite() || !std::isfinite(body.tension)) return false;
+  for (const Segment& s : body.segments()) {
+    if (!std::isfinite(s.length) || !s.restOffset.allFinite() || !s.restRotation.allFinite() ||
+        !s.pose.allFinite()) {
+      return false;
+    }
+    for (const Ring& r : s.rings) {
+      if (!std::isfinite(r.tz) || !std::isfinite(r.tilt) || !std::isfinite(r.twist) ||
+          !std::isfinite(r.sx) || !std::isfinite(r.sy)) {
+        return false;
+      }
+      for (const Eigen::Vector2d& p : r.points) {
+        if (!p.allFinite()) return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool Editor::sameSegment(const Segment& a, const Segment& b) {
+  if (a.name != b.name || a.parent != b.parent || a.children != b.children ||
+      a.length != b.length || a.restOffset != b.restOffset || a.restRotation != b.restRotation ||
+      a.pose != b.pose || a.mirrorOf != b.mirrorOf || a.rings.size() != b.rings.size()) {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!sameLimit(a.limits[k], b.limits[k])) return false;
+  }
+  for (size_t r = 0; r < a.rings.size(); ++r) {
+    if (!sameRing(a.rings[r], b.rings[r])) return false;
+  }
+  return true;
+}
+
+}  // namespace human
