@@ -11,4 +11,5 @@ add_executable(human
 )
 target_link_libraries(human PRIVATE human_widgets human_core CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
-target_compile_definitions(human PRIVATE HUMAN_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(human PRIVATE HUMAN_VERSION="${PROJECT_VERSION}"
+                                        HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")

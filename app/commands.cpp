@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include "human/shapes.h"
 #include "human/subdivision.h"
 #include "human/tessellate.h"
+#include "human/widgets/modeller_window.h"
 #include "human/widgets/render.h"
 #include "private_x_server.h"
 
@@ -184,6 +186,85 @@ int runInfo(const InfoArgs& args) {
   row("volume", fmt("%.5f m^3  (sum over the closed chains)", m.volume));
   row("boundary edges", grouped(m.boundaryEdges));
   row("non-manifold", grouped(m.nonManifoldEdges));
+  return kOk;
+}
+
+namespace {
+
+// $XDG_<kind>_HOME, else ~/<fallback>.
+std::string xdgDir(const char* variable, const char* fallback) {
+  const char* v = std::getenv(variable);
+  if (v && *v) return v;
+  const char* home = std::getenv("HOME");
+  return std::string(home && *home ? home : ".") + "/" + fallback;
+}
+
+}  // namespace
+
+int runEdit(const EditArgs& args) {
+  namespace hw = human::widgets;
+  hw::KeyBindings keys = hw::KeyBindings::defaults();
+  try {
+    if (!args.keys.empty()) {
+      keys.load(args.keys);
+    } else {
+      const std::string user = xdgDir("XDG_CONFIG_HOME", ".config") + "/human/keys.json";
+      if (std::filesystem::exists(user)) keys.load(user);
+    }
+  } catch (const hw::BindingError& e) {
+    std::fprintf(stderr, "human: %s\n", e.what());
+    return kBadInput;
+  }
+  if (args.helpKeys) {
+    for (const hw::CommandInfo& c : hw::commandTable()) {
+      std::string chords;
+      for (const std::string& k : keys.keysFor(c.name)) chords += (chords.empty() ? "" : ", ") + k;
+      std::printf("%-22s %-16s %s\n", c.name, chords.empty() ? "-" : chords.c_str(), c.description);
+    }
+    return kOk;
+  }
+
+  // No model named: the bundled default figure, from the source tree or the working directory.
+  std::string model = args.model;
+  if (model.empty()) {
+    model = std::filesystem::exists("data/default.json")
+                ? "data/default.json"
+                : std::string(HUMAN_DATA_DIR) + "/default.json";
+  }
+  const human::Body body = load(model);
+
+  hw::ModellerOptions options;
+  options.modelPath = args.saveAs.empty() ? model : args.saveAs;
+  options.slotDirectory =
+      args.slots.empty() ? xdgDir("XDG_DATA_HOME", ".local/share") + "/human/slots" : args.slots;
+  options.menuDwellSeconds = args.dwell;
+  options.samples = args.samples;
+  // The hook for SHAPE(orientation) (issue 3) goes here: options.shapeHook.
+
+  hw::EditOptions edit;
+  edit.width = args.width;
+  edit.height = args.height;
+  edit.play = args.play;
+  edit.record = args.record;
+  edit.screenshot = args.screenshot;
+  edit.exitAfterPlay = args.exitAfterPlay;
+  if (args.exitAfterPlay && args.play.empty()) {
+    std::fprintf(stderr, "human: --exit needs --play LOG\n");
+    return kBadInput;
+  }
+  if (args.exitAfterPlay) edit.saveModel = args.saveAs;
+
+  std::optional<PrivateXServer> xserver;
+  if (PrivateXServer::needed()) {
+    if (!args.exitAfterPlay) {
+      std::fprintf(stderr,
+                   "human: edit needs a display and DISPLAY is not set (run it on an X desktop, "
+                   "or replay a log without one: --play LOG --exit --screenshot PNG)\n");
+      return kBadInput;
+    }
+    xserver.emplace(args.width, args.height, args.verbose);
+  }
+  hw::runModeller(body, options, keys, edit);
   return kOk;
 }
 

@@ -57,4 +57,20 @@ int runCompare(const CompareArgs& args);
 /// standard shapes; errors name the file.
 human::Body loadModel(const std::string& path, const std::vector<PoseOverride>& poses = {});
 
+struct EditArgs {
+  std::string model;   ///< "" opens the bundled default figure
+  std::string keys;    ///< key file over the defaults ("" reads the user's, if there is one)
+  std::string slots;   ///< directory of the numbered posture and shape files
+  std::string saveAs;  ///< where ctrl+s saves ("" is the model's own file)
+  int width = 1280, height = 800;
+  int samples = 9;
+  double dwell = 0.4;  ///< seconds the button is held on a menu item to choose it
+  std::string play, record, screenshot;
+  bool exitAfterPlay = false;
+  bool helpKeys = false;
+  bool verbose = false;
+};
+/// `human edit`: the interactive modeller (thesis chapter 3).
+int runEdit(const EditArgs& args);
+
 }  // namespace human::app

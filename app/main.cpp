@@ -165,6 +165,33 @@ int run(int argc, char** argv) {
           "WxH"))
       ->capture_default_str();
 
+  human::app::EditArgs edit;
+  std::string editSize = "1280x800";
+  CLI::App* editCmd = app.add_subcommand(
+      "edit", "The interactive modeller: four views, the thesis's modes and pop-up menus");
+  editCmd->add_option("model", edit.model, "Model file (JSON); default: the bundled figure");
+  editCmd->add_option("--keys", edit.keys, "Key bindings file over the defaults (docs/keys.md)");
+  editCmd->add_option("--slots", edit.slots,
+                      "Directory of the numbered posture and shape files (POSTURE/SHAPE I/O)");
+  editCmd->add_option("--save-as", edit.saveAs, "Where ctrl+s saves (default: the model file)");
+  editCmd->add_option("--size", editSize, "Window size WIDTHxHEIGHT")
+      ->check(CLI::Validator(
+          [&edit](std::string& s) { return parseSize(s, edit.width, edit.height); }, "WxH"))
+      ->capture_default_str();
+  editCmd->add_option("--samples", edit.samples, "Surface samples per patch edge")
+      ->check(CLI::Range(2, 64))
+      ->capture_default_str();
+  editCmd->add_option("--dwell", edit.dwell, "Seconds to hold the button on a menu item")
+      ->check(CLI::Range(0.05, 5.0))
+      ->capture_default_str();
+  editCmd->add_option("--play", edit.play, "Replay a recorded event log once the window is open");
+  editCmd->add_option("--record", edit.record, "Record the session's events into a log");
+  editCmd->add_option("--screenshot", edit.screenshot, "Write the window as a PNG at the end");
+  editCmd->add_flag("--exit", edit.exitAfterPlay,
+                    "With --play: replay offscreen, write --screenshot and --save-as, exit "
+                    "(needs no display)");
+  editCmd->add_flag("--help-keys", edit.helpKeys, "Print the key bindings and the commands");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -180,6 +207,10 @@ int run(int argc, char** argv) {
   if (*compareCmd) {
     compare.verbose = verbose;
     return human::app::runCompare(compare);
+  }
+  if (*editCmd) {
+    edit.verbose = verbose;
+    return human::app::runEdit(edit);
   }
   return human::app::runInfo(info);
 }

@@ -15,8 +15,15 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 )
 
 add_library(human_widgets
+  src/hud.cpp
+  src/key_bindings.cpp
+  src/modeller.cpp
+  src/modeller_scene.cpp
+  src/modeller_window.cpp
+  src/modes.cpp
   src/png_output.cpp
   src/polydata.cpp
+  src/popup_menu.cpp
   src/render.cpp
   src/side_by_side.cpp
   src/skeleton.cpp
@@ -24,7 +31,14 @@ add_library(human_widgets
   src/version.cpp
   src/view.cpp
   src/view_layout.cpp
+  src/vtkHumanModellerStyle.cpp
+  src/scene_picker.cpp
+  src/x_pointer.cpp
 )
 target_include_directories(human_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(human_widgets PUBLIC human_core ${VTK_LIBRARIES})
+# The modeller: a key file in JSON; X11 to send the pointer back to the picked point.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(X11 REQUIRED)
+target_link_libraries(human_widgets PRIVATE nlohmann_json::nlohmann_json X11::X11)
 vtk_module_autoinit(TARGETS human_widgets MODULES ${VTK_LIBRARIES})

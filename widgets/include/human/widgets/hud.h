@@ -1,0 +1,64 @@
+// The modeller's full-window overlay: the cursor glyphs of thesis 3.4.4 that VTK has no cursor
+// for, the HELP screen, and the numbered slots of the I/O modes.
+#pragma once
+
+#include <vtkActor2D.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+
+#include <string>
+#include <vector>
+
+namespace human::widgets {
+
+/// A glyph drawn at the pointer: a box while an object is attached to the mouse, an hourglass
+/// while busy, "X" over an I/O slot that cannot be read, "R" over a readable one.
+class CursorGlyph {
+ public:
+  enum class Shape { None, Box, Hourglass, X, R };
+  explicit CursorGlyph(vtkRenderer* overlay);
+  void show(Shape shape, int x, int y);
+  Shape shape() const { return shape_; }
+
+ private:
+  Shape shape_ = Shape::None;
+  vtkSmartPointer<vtkPolyData> lines_;
+  vtkSmartPointer<vtkActor2D> actor_;
+  vtkSmartPointer<vtkTextActor> letter_;
+};
+
+/// A framed block of monospaced text in the middle of the window.
+class HelpPanel {
+ public:
+  explicit HelpPanel(vtkRenderer* overlay);
+  void show(const std::string& text, int windowWidth, int windowHeight);
+  void hide();
+  bool visible() const;
+
+ private:
+  vtkSmartPointer<vtkTextActor> text_;
+};
+
+/// Ten numbered boxes across the window; the one under the cursor is the current slot. Each
+/// shows whether its file exists.
+class SlotBar {
+ public:
+  static constexpr int kSlots = 10;
+  explicit SlotBar(vtkRenderer* overlay);
+  /// `readable[k]` says whether slot k has a file; `title` names the kind of slot.
+  void show(const std::string& title, const std::vector<bool>& readable, int current,
+            int windowWidth, int windowHeight);
+  void hide();
+  /// The slot under horizontal position x in a window this wide.
+  static int slotAt(int x, int windowWidth);
+
+ private:
+  vtkSmartPointer<vtkPolyData> boxes_;
+  vtkSmartPointer<vtkActor2D> actor_;
+  std::vector<vtkSmartPointer<vtkTextActor>> labels_;
+  vtkSmartPointer<vtkTextActor> title_;
+};
+
+}  // namespace human::widgets

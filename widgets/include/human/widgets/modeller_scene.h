@@ -1,0 +1,129 @@
+// What the modeller draws (thesis 3.3, 5.2): the segments as white lines, the control points as
+// white dots, the grid of ring and vertical curves with each view's front half light blue and
+// back half light red, the shaded surface, the picked object and the joint axes.
+#pragma once
+
+#include <vtkActor.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <array>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include "human/body.h"
+#include "human/grid.h"
+#include "human/tessellate.h"
+#include "human/widgets/view_layout.h"
+
+namespace human::widgets {
+
+/// The object a pick found, or is selected: a segment, one of its rings, or a control point
+/// (segment, ring, point). A vertical curve is a segment with `point` set and no ring.
+struct Selection {
+  enum class Kind { None, Segment, Ring, Point, VerticalCurve };
+  Kind kind = Kind::None;
+  int segment = -1, ring = -1, point = -1;
+  bool empty() const { return kind == Kind::None; }
+  bool operator==(const Selection& o) const {
+    return kind == o.kind && segment == o.segment && ring == o.ring && point == o.point;
+  }
+};
+
+/// The actors of the modeller's four views, kept up to date with a body. The surface is made
+/// with Tessellator::update, so a posture change re-evaluates only what changed shape.
+class ModellerScene {
+ public:
+  /// Adds its actors to the layout's renderers. `samples` per patch edge for the surface.
+  explicit ModellerScene(ViewLayout& layout, int samples = 9);
+  ModellerScene(const ModellerScene&) = delete;
+  ModellerScene& operator=(const ModellerScene&) = delete;
+
+  /// Brings every actor up to date with the body. `topology` forces a full rebuild (after a
+  /// ring was inserted or deleted).
+  void update(const human::Body& body, bool topology = false);
+  /// Recomputes each view's front/back colours (after a camera moved).
+  void recolour();
+
+  /// Per segment: drawn or not (empty: all). Thesis 5.2: while a segment is picked, only it,
+  /// its parent and its descendants are drawn.
+  void setShownSegments(std::vector<char> shown);
+  const std::vector<char>& shownSegments() const { return shown_; }
+  void setSurfaceVisible(bool on);
+  void setGridVisible(bool on);
+  bool surfaceVisible() const { return surfaceOn_; }
+  bool gridVisible() const { return gridOn_; }
+  /// While dragging, the shaded surface is drawn in these views only (the others show the
+  /// grid); all views when false.
+  void setDragDetail(bool dragging);
+  void setDragSurfaceViews(std::vector<View> views) { dragViews_ = std::move(views); }
+
+  /// Curves hidden one by one (thesis 6.1): a ring curve (segment, ring) or a vertical curve
+  /// (segment, point).
+  void hideCurve(const Selection& curve);
+  void showAllCurves();
+  int hiddenCurves() const { return static_cast<int>(hidden_.size()); }
+
+  /// The picked object, drawn in yellow over everything.
+  void setHighlight(const Selection& s);
+  /// The two xyz axes of thesis 5.2 at a joint: `fixed` the frame with the posture at zero,
+  /// `turning` the segment's frame; hidden when `show` is false.
+  void setJointAxes(bool show, const Eigen::Isometry3d& fixed = Eigen::Isometry3d::Identity(),
+                    const Eigen::Isometry3d& turning = Eigen::Isometry3d::Identity(),
+                    double size = 0.1);
+
+  /// For picking: the actors, and what a cell of each is.
+  vtkActor* pointsActor() const { return points_; }
+  vtkActor* skeletonActor() const { return skeleton_; }
+  vtkActor* gridActor(View v) const { return gridActors_[static_cast<int>(v)]; }
+  /// The control point of a cell of the points actor, the curve of a cell of a grid actor, the
+  /// segment of a cell of the skeleton actor.
+  Selection pointOfCell(vtkIdType cell) const;
+  Selection curveOfCell(vtkIdType cell) const;
+  Selection segmentOfCell(vtkIdType cell) const;
+
+  /// World position of a selected point, the centre of a ring or the middle of a segment.
+  Eigen::Vector3d anchor(const Selection& s) const;
+  const human::Body& body() const { return body_; }
+  const human::Tessellator& tessellator() const { return tess_; }
+  /// Bounds of everything drawn (xmin, xmax, ymin, ymax, zmin, zmax).
+  void bounds(double out[6]) const;
+
+  /// Time the last update() spent, seconds: surface (tessellation and copying into VTK), grid.
+  double lastSurfaceSeconds() const { return surfaceSeconds_; }
+  double lastGridSeconds() const { return gridSeconds_; }
+
+ private:
+  void updateSurface(bool topology);
+  void updateTriangles();
+  void updateGrid();
+  void updateSkeletonAndPoints();
+  void updateHighlight();
+  void applyVisibility();
+  bool shown(int segment) const;
+
+  ViewLayout& layout_;
+  human::Body body_;
+  std::vector<Eigen::Isometry3d> world_;
+  human::Tessellator tess_;
+  human::GridCurves grid_;
+  std::vector<int> gridCellCurve_;  // line cell -> curve index in grid_
+  std::vector<int> pointCell_;      // vertex cell -> (segment, ring, point) packed below
+  std::vector<std::tuple<int, int, int>> pointIds_;
+  std::vector<char> shown_;
+  std::set<std::tuple<int, int, int>> hidden_;  // (segment, ring, point) with -1 for "none"
+  Selection highlighted_;
+  bool surfaceOn_ = true, gridOn_ = true, dragging_ = false, trianglesStale_ = true;
+  std::vector<View> dragViews_{View::Global};
+  double surfaceSeconds_ = 0, gridSeconds_ = 0;
+
+  vtkSmartPointer<vtkPolyData> surface_, gridData_, pointsData_, skeletonData_, jointsData_,
+      highlightData_, axesData_;
+  std::array<vtkSmartPointer<vtkUnsignedCharArray>, 4> gridColours_;
+  std::array<vtkSmartPointer<vtkActor>, 4> surfaceActors_, gridActors_;
+  vtkSmartPointer<vtkActor> points_, skeleton_, joints_, highlight_, axes_;
+};
+
+}  // namespace human::widgets

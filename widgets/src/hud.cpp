@@ -1,0 +1,207 @@
+#include "human/widgets/hud.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+
+namespace human::widgets {
+namespace {
+
+vtkSmartPointer<vtkActor2D> polyActor(vtkPolyData* data) {
+  vtkNew<vtkPolyDataMapper2D> mapper;
+  mapper->SetInputData(data);
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarModeToUseCellData();
+  auto actor = vtkSmartPointer<vtkActor2D>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+}  // namespace
+
+CursorGlyph::CursorGlyph(vtkRenderer* overlay) {
+  lines_ = vtkSmartPointer<vtkPolyData>::New();
+  actor_ = polyActor(lines_);
+  actor_->GetProperty()->SetLineWidth(2);
+  actor_->VisibilityOff();
+  overlay->AddActor2D(actor_);
+  letter_ = vtkSmartPointer<vtkTextActor>::New();
+  vtkTextProperty* p = letter_->GetTextProperty();
+  p->SetFontFamilyToCourier();
+  p->SetFontSize(26);
+  p->SetBold(true);
+  p->SetJustificationToCentered();
+  p->SetVerticalJustificationToCentered();
+  p->SetBackgroundColor(1, 1, 1);
+  p->SetBackgroundOpacity(0.85);
+  p->SetFrame(true);
+  p->SetFrameColor(0.1, 0.1, 0.1);
+  letter_->VisibilityOff();
+  overlay->AddActor2D(letter_);
+}
+
+void CursorGlyph::show(Shape shape, int x, int y) {
+  shape_ = shape;
+  actor_->SetVisibility(shape == Shape::Box || shape == Shape::Hourglass);
+  letter_->SetVisibility(shape == Shape::X || shape == Shape::R);
+  if (shape == Shape::X || shape == Shape::R) {
+    letter_->SetInput(shape == Shape::X ? "X" : "R");
+    if (shape == Shape::X) {
+      letter_->GetTextProperty()->SetColor(0.8, 0.05, 0.05);
+    } else {
+      letter_->GetTextProperty()->SetColor(0.05, 0.5, 0.1);
+    }
+    letter_->SetPosition(x, y);
+    return;
+  }
+  if (shape == Shape::None) return;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  auto loop = [&](std::vector<std::pair<double, double>> corners, const unsigned char c[3]) {
+    std::vector<vtkIdType> ids;
+    for (const auto& [cx, cy] : corners) ids.push_back(pts->InsertNextPoint(x + cx, y + cy, 0));
+    ids.push_back(ids.front());
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    colours->InsertNextTypedTuple(c);
+  };
+  const unsigned char dark[3] = {20, 20, 20}, light[3] = {255, 255, 255};
+  if (shape == Shape::Box) {
+    loop({{-8, -8}, {8, -8}, {8, 8}, {-8, 8}}, dark);
+    loop({{-6, -6}, {6, -6}, {6, 6}, {-6, 6}}, light);
+  } else {
+    // An hourglass: two triangles meeting at the pointer, with a top and a bottom bar.
+    loop({{-8, 11}, {8, 11}, {0, 0}}, dark);
+    loop({{-8, -11}, {8, -11}, {0, 0}}, dark);
+    loop({{-5, 9}, {5, 9}, {0, 2}}, light);
+  }
+  lines_->SetPoints(pts);
+  lines_->SetLines(cells);
+  lines_->GetCellData()->SetScalars(colours);
+}
+
+HelpPanel::HelpPanel(vtkRenderer* overlay) {
+  text_ = vtkSmartPointer<vtkTextActor>::New();
+  vtkTextProperty* p = text_->GetTextProperty();
+  p->SetFontFamilyToCourier();
+  p->SetFontSize(14);
+  p->SetColor(0.08, 0.16, 0.10);
+  p->SetBackgroundColor(0.97, 0.99, 0.95);
+  p->SetBackgroundOpacity(0.96);
+  p->SetFrame(true);
+  p->SetFrameColor(0.14, 0.32, 0.18);
+  p->SetFrameWidth(2);
+  p->SetJustificationToLeft();
+  p->SetVerticalJustificationToTop();
+  text_->VisibilityOff();
+  overlay->AddActor2D(text_);
+}
+
+void HelpPanel::show(const std::string& text, int windowWidth, int windowHeight) {
+  text_->SetInput(text.c_str());
+  // Scale the font down on small windows so that the whole text fits.
+  size_t lines = 1, longest = 0, current = 0;
+  for (char c : text) {
+    if (c == '\n') {
+      ++lines;
+      longest = std::max(longest, current);
+      current = 0;
+    } else {
+      ++current;
+    }
+  }
+  longest = std::max(longest, current);
+  const int byHeight = static_cast<int>((windowHeight - 60) / (1.2 * lines));
+  const int byWidth = static_cast<int>((windowWidth - 40) / (0.62 * std::max<size_t>(longest, 1)));
+  const int size = std::clamp(std::min(byHeight, byWidth), 7, 15);
+  text_->GetTextProperty()->SetFontSize(size);
+  const int width = static_cast<int>(0.62 * size * longest);
+  text_->SetPosition(std::max(10, (windowWidth - width) / 2), windowHeight - 30);
+  text_->VisibilityOn();
+}
+
+void HelpPanel::hide() { text_->VisibilityOff(); }
+bool HelpPanel::visible() const { return text_->GetVisibility(); }
+
+SlotBar::SlotBar(vtkRenderer* overlay) {
+  boxes_ = vtkSmartPointer<vtkPolyData>::New();
+  actor_ = polyActor(boxes_);
+  actor_->VisibilityOff();
+  overlay->AddActor2D(actor_);
+  for (int k = 0; k < kSlots; ++k) {
+    auto t = vtkSmartPointer<vtkTextActor>::New();
+    t->GetTextProperty()->SetFontFamilyToArial();
+    t->GetTextProperty()->SetFontSize(14);
+    t->GetTextProperty()->SetJustificationToCentered();
+    t->GetTextProperty()->SetVerticalJustificationToCentered();
+    t->VisibilityOff();
+    overlay->AddActor2D(t);
+    labels_.push_back(t);
+  }
+  title_ = vtkSmartPointer<vtkTextActor>::New();
+  title_->GetTextProperty()->SetFontFamilyToArial();
+  title_->GetTextProperty()->SetFontSize(15);
+  title_->GetTextProperty()->SetBold(true);
+  title_->GetTextProperty()->SetColor(0.1, 0.22, 0.12);
+  title_->GetTextProperty()->SetJustificationToCentered();
+  title_->VisibilityOff();
+  overlay->AddActor2D(title_);
+}
+
+int SlotBar::slotAt(int x, int windowWidth) {
+  return std::clamp(x * kSlots / std::max(windowWidth, 1), 0, kSlots - 1);
+}
+
+void SlotBar::show(const std::string& title, const std::vector<bool>& readable, int current,
+                   int windowWidth, int windowHeight) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> quads;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  const double cell = static_cast<double>(windowWidth) / kSlots;
+  const double bottom = windowHeight * 0.5 - 28, top = windowHeight * 0.5 + 28;
+  auto quad = [&](double l, double b, double r, double t, const unsigned char c[3]) {
+    const vtkIdType ids[4] = {pts->InsertNextPoint(l, b, 0), pts->InsertNextPoint(r, b, 0),
+                              pts->InsertNextPoint(r, t, 0), pts->InsertNextPoint(l, t, 0)};
+    quads->InsertNextCell(4, ids);
+    colours->InsertNextTypedTuple(c);
+  };
+  const unsigned char frame[3] = {25, 60, 35}, full[3] = {225, 240, 215},
+                      empty[3] = {185, 190, 182}, hot[3] = {60, 120, 70};
+  for (int k = 0; k < kSlots; ++k) {
+    const bool has = k < static_cast<int>(readable.size()) && readable[k];
+    quad(k * cell + 3, bottom - 3, (k + 1) * cell - 3, top + 3, frame);
+    quad(k * cell + 5, bottom - 1, (k + 1) * cell - 5, top + 1,
+         k == current ? hot : (has ? full : empty));
+    vtkTextActor* t = labels_[k];
+    t->SetInput((std::to_string(k) + (has ? "  saved" : "  empty")).c_str());
+    const double c = k == current ? 1.0 : 0.1;
+    t->GetTextProperty()->SetColor(c, k == current ? 1.0 : 0.2, c);
+    t->GetTextProperty()->SetBold(k == current);
+    t->SetPosition((k + 0.5) * cell, (bottom + top) / 2);
+    t->VisibilityOn();
+  }
+  boxes_->SetPoints(pts);
+  boxes_->SetPolys(quads);
+  boxes_->GetCellData()->SetScalars(colours);
+  actor_->VisibilityOn();
+  title_->SetInput(title.c_str());
+  title_->SetPosition(windowWidth / 2.0, top + 12);
+  title_->VisibilityOn();
+}
+
+void SlotBar::hide() {
+  actor_->VisibilityOff();
+  title_->VisibilityOff();
+  for (auto& l : labels_) l->VisibilityOff();
+}
+
+}  // namespace human::widgets

@@ -1,0 +1,508 @@
+#include "human/widgets/modeller_scene.h"
+
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTypeInt32Array.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "human/widgets/surface.h"
+
+namespace human::widgets {
+namespace {
+
+// Thesis 3.3: front half light blue, back half light red. Deep enough to read on the light
+// green background.
+constexpr unsigned char kFront[3] = {70, 130, 235};
+constexpr unsigned char kBack[3] = {230, 95, 95};
+constexpr double kHighlight[3] = {1.0, 0.85, 0.1};
+constexpr int kGridSamples = 8;  // samples a span of the grid curves
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+vtkSmartPointer<vtkPoints> floatPoints() {
+  auto p = vtkSmartPointer<vtkPoints>::New();
+  p->SetDataTypeToFloat();
+  return p;
+}
+
+vtkSmartPointer<vtkActor> lineActor(vtkPolyData* data, const double colour[3], double width,
+                                    double pointSize) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  vtkProperty* p = actor->GetProperty();
+  p->SetColor(colour[0], colour[1], colour[2]);
+  p->LightingOff();
+  p->SetLineWidth(width);
+  p->SetPointSize(pointSize);
+  p->RenderPointsAsSpheresOn();
+  return actor;
+}
+
+void addLine(vtkPoints* pts, vtkCellArray* cells, const Eigen::Vector3d& a,
+             const Eigen::Vector3d& b) {
+  const vtkIdType ids[2] = {pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data())};
+  cells->InsertNextCell(2, ids);
+}
+
+}  // namespace
+
+ModellerScene::ModellerScene(ViewLayout& layout, int samples) : layout_(layout), tess_(samples) {
+  // The grid and the dots lie exactly on the surface: push the polygons back a little.
+  vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+
+  surface_ = vtkSmartPointer<vtkPolyData>::New();
+  surface_->SetPoints(floatPoints());
+  vtkSmartPointer<vtkActor> first = makeSurfaceActor(surface_);
+  first->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(2, 2);
+  for (int v = 0; v < 4; ++v) {
+    surfaceActors_[v] = v == 0 ? first : vtkSmartPointer<vtkActor>::New();
+    surfaceActors_[v]->SetMapper(first->GetMapper());
+    surfaceActors_[v]->SetProperty(first->GetProperty());
+    surfaceActors_[v]->PickableOff();
+    layout_.renderer(static_cast<View>(v))->AddActor(surfaceActors_[v]);
+  }
+
+  gridData_ = vtkSmartPointer<vtkPolyData>::New();
+  gridData_->SetPoints(floatPoints());
+  for (int v = 0; v < 4; ++v) {
+    gridColours_[v] = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    gridColours_[v]->SetNumberOfComponents(3);
+    gridColours_[v]->SetName(("colour" + std::to_string(v)).c_str());
+    gridData_->GetCellData()->AddArray(gridColours_[v]);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(gridData_);
+    mapper->SetScalarModeToUseCellFieldData();
+    mapper->SelectColorArray(gridColours_[v]->GetName());
+    mapper->SetColorModeToDirectScalars();
+    mapper->ScalarVisibilityOn();
+    gridActors_[v] = vtkSmartPointer<vtkActor>::New();
+    gridActors_[v]->SetMapper(mapper);
+    gridActors_[v]->GetProperty()->LightingOff();
+    gridActors_[v]->GetProperty()->SetLineWidth(1.5);
+    layout_.renderer(static_cast<View>(v))->AddActor(gridActors_[v]);
+  }
+
+  const double white[3] = {1, 1, 1};
+  pointsData_ = vtkSmartPointer<vtkPolyData>::New();
+  pointsData_->SetPoints(floatPoints());
+  points_ = lineActor(pointsData_, white, 1, 4.5);
+  layout_.addProp(points_);
+
+  skeletonData_ = vtkSmartPointer<vtkPolyData>::New();
+  skeletonData_->SetPoints(floatPoints());
+  skeleton_ = lineActor(skeletonData_, white, 2, 6);
+  layout_.addOverlayProp(skeleton_);
+  // The joints are dots of their own so that a pick near a joint finds a segment's line.
+  jointsData_ = vtkSmartPointer<vtkPolyData>::New();
+  jointsData_->SetPoints(floatPoints());
+  joints_ = lineActor(jointsData_, white, 2, 6);
+  joints_->PickableOff();
+  layout_.addOverlayProp(joints_);
+
+  highlightData_ = vtkSmartPointer<vtkPolyData>::New();
+  highlightData_->SetPoints(floatPoints());
+  highlight_ = lineActor(highlightData_, kHighlight, 3, 11);
+  highlight_->PickableOff();
+  layout_.addOverlayProp(highlight_);
+
+  axesData_ = vtkSmartPointer<vtkPolyData>::New();
+  axesData_->SetPoints(floatPoints());
+  axes_ = lineActor(axesData_, white, 2.5, 1);
+  axes_->GetMapper()->ScalarVisibilityOn();
+  axes_->GetMapper()->SetColorModeToDirectScalars();
+  axes_->GetMapper()->SetScalarModeToUseCellData();
+  axes_->PickableOff();
+  axes_->VisibilityOff();
+  layout_.addOverlayProp(axes_);
+}
+
+bool ModellerScene::shown(int segment) const {
+  return shown_.empty() ||
+         (segment >= 0 && segment < static_cast<int>(shown_.size()) && shown_[segment]);
+}
+
+void ModellerScene::update(const human::Body& body, bool topology) {
+  body_ = body;
+  world_ = body_.worldTransforms();
+  if (static_cast<int>(shown_.size()) != body_.size()) shown_.clear();
+  updateSurface(topology);
+  updateGrid();
+  updateSkeletonAndPoints();
+  updateHighlight();
+  recolour();
+  applyVisibility();
+}
+
+void ModellerScene::updateSurface(bool topology) {
+  const auto t = Clock::now();
+  const human::Mesh& mesh = topology ? tess_.build(body_) : tess_.update(body_);
+  const vtkIdType n = static_cast<vtkIdType>(mesh.positions.size());
+  vtkPoints* pts = surface_->GetPoints();
+  auto* normals = vtkFloatArray::SafeDownCast(surface_->GetPointData()->GetNormals());
+  if (!normals || pts->GetNumberOfPoints() != n) {
+    pts->SetNumberOfPoints(n);
+    auto fresh = vtkSmartPointer<vtkFloatArray>::New();
+    fresh->SetName("Normals");
+    fresh->SetNumberOfComponents(3);
+    fresh->SetNumberOfTuples(n);
+    surface_->GetPointData()->SetNormals(fresh);
+    normals = fresh;
+    trianglesStale_ = true;
+  }
+  float* p = static_cast<float*>(pts->GetVoidPointer(0));
+  float* q = normals->GetPointer(0);
+  for (vtkIdType i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      p[3 * i + k] = static_cast<float>(mesh.positions[i][k]);
+      q[3 * i + k] = static_cast<float>(mesh.normals[i][k]);
+    }
+  }
+  pts->Modified();
+  normals->Modified();
+  if (trianglesStale_ || topology || tess_.stats().full) updateTriangles();
+  surfaceSeconds_ = since(t);
+}
+
+void ModellerScene::updateTriangles() {
+  const human::Mesh& mesh = tess_.mesh();
+  vtkNew<vtkTypeInt32Array> offsets, connectivity;
+  offsets->Allocate(static_cast<vtkIdType>(mesh.triangles.size()) + 1);
+  connectivity->Allocate(3 * static_cast<vtkIdType>(mesh.triangles.size()));
+  int32_t count = 0;
+  for (const auto& tri : mesh.triangles) {
+    if (!shown(mesh.segment[tri[0]])) continue;
+    offsets->InsertNextValue(count);
+    for (int k = 0; k < 3; ++k) connectivity->InsertNextValue(tri[k]);
+    count += 3;
+  }
+  offsets->InsertNextValue(count);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  surface_->SetPolys(cells);
+  trianglesStale_ = false;
+}
+
+void ModellerScene::updateGrid() {
+  const auto t = Clock::now();
+  grid_ = human::gridCurves(body_, kGridSamples, shown_);
+  vtkSmartPointer<vtkPoints> pts = floatPoints();
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(grid_.points.size()));
+  for (size_t i = 0; i < grid_.points.size(); ++i) {
+    pts->SetPoint(static_cast<vtkIdType>(i), grid_.points[i].data());
+  }
+  vtkNew<vtkCellArray> lines;
+  gridCellCurve_.clear();
+  for (size_t c = 0; c < grid_.curves.size(); ++c) {
+    const human::GridCurves::Curve& curve = grid_.curves[c];
+    if (hidden_.count({curve.segment, curve.ring, curve.point})) continue;
+    const int segments = curve.closed ? curve.count : curve.count - 1;
+    for (int k = 0; k < segments; ++k) {
+      const vtkIdType ids[2] = {curve.first + k, curve.first + (k + 1) % curve.count};
+      lines->InsertNextCell(2, ids);
+      gridCellCurve_.push_back(static_cast<int>(c));
+    }
+  }
+  gridData_->SetPoints(pts);
+  gridData_->SetLines(lines);
+  for (auto& colours : gridColours_) colours->SetNumberOfTuples(lines->GetNumberOfCells());
+  gridSeconds_ = since(t);
+}
+
+void ModellerScene::recolour() {
+  vtkCellArray* lines = gridData_->GetLines();
+  vtkPoints* pts = gridData_->GetPoints();
+  const vtkIdType cells = lines->GetNumberOfCells();
+  for (int v = 0; v < 4; ++v) {
+    vtkCamera* camera = layout_.camera(static_cast<View>(v));
+    Eigen::Vector3d eye, dop;
+    camera->GetPosition(eye.data());
+    camera->GetDirectionOfProjection(dop.data());
+    const bool parallel = camera->GetParallelProjection();
+    unsigned char* out = gridColours_[v]->GetPointer(0);
+    vtkIdType npts;
+    const vtkIdType* ids;
+    lines->InitTraversal();
+    for (vtkIdType c = 0; c < cells && lines->GetNextCell(npts, ids); ++c) {
+      Eigen::Vector3d a, b;
+      pts->GetPoint(ids[0], a.data());
+      pts->GetPoint(ids[1], b.data());
+      const Eigen::Vector3d mid = (a + b) / 2;
+      const int s = grid_.curves[gridCellCurve_[c]].segment;
+      const Eigen::Vector3d o = world_[s].translation();
+      const Eigen::Vector3d d = world_[s].linear().col(2);
+      const Eigen::Vector3d e = parallel ? Eigen::Vector3d(-dop) : (eye - mid).normalized();
+      // The half nearer the eye, split by the plane through the segment's axis; looking along
+      // the axis, by the plane through its middle.
+      const Eigen::Vector3d across = e - e.dot(d) * d;
+      const bool front = across.norm() > 0.1
+                             ? (mid - o).dot(across) > 0
+                             : (mid - (o + 0.5 * body_.segment(s).length * d)).dot(e) > 0;
+      std::copy(front ? kFront : kBack, (front ? kFront : kBack) + 3, out + 3 * c);
+    }
+    gridColours_[v]->Modified();
+  }
+}
+
+void ModellerScene::updateSkeletonAndPoints() {
+  // Segments: a line from the proximal to the distal joint; cell data "segment".
+  vtkSmartPointer<vtkPoints> sp = floatPoints();
+  vtkNew<vtkCellArray> lines, dots;
+  std::vector<Eigen::Vector3d> joints;
+  auto addDot = [&](const Eigen::Vector3d& p, vtkIdType id) {
+    for (const Eigen::Vector3d& q : joints) {
+      if ((p - q).norm() < 1e-9) return;
+    }
+    joints.push_back(p);
+    dots->InsertNextCell(1, &id);
+  };
+  std::vector<int> lineSegment;
+  for (int i = 0; i < body_.size(); ++i) {
+    if (!shown(i)) continue;
+    const Eigen::Vector3d a = world_[i].translation();
+    const Eigen::Vector3d b = world_[i] * Eigen::Vector3d(0, 0, body_.segment(i).length);
+    const vtkIdType ia = sp->InsertNextPoint(a.data()), ib = sp->InsertNextPoint(b.data());
+    const vtkIdType ids[2] = {ia, ib};
+    lines->InsertNextCell(2, ids);
+    lineSegment.push_back(i);
+    addDot(a, ia);
+    addDot(b, ib);
+  }
+  vtkNew<vtkIntArray> segmentIds;
+  segmentIds->SetName("segment");
+  for (int s : lineSegment) segmentIds->InsertNextValue(s);
+  skeletonData_->SetPoints(sp);
+  skeletonData_->SetLines(lines);
+  jointsData_->SetPoints(sp);
+  jointsData_->SetVerts(dots);
+  skeletonData_->GetCellData()->Initialize();
+  skeletonData_->GetCellData()->AddArray(segmentIds);
+
+  // Control points; a pole ring (all its points at one place) is one dot.
+  vtkSmartPointer<vtkPoints> pp = floatPoints();
+  vtkNew<vtkCellArray> verts;
+  pointIds_.clear();
+  for (int i = 0; i < body_.size(); ++i) {
+    if (!shown(i)) continue;
+    const human::Segment& s = body_.segment(i);
+    for (int r = 0; r < static_cast<int>(s.rings.size()); ++r) {
+      const human::Ring& ring = s.rings[r];
+      const bool pole = ring.sx == 0 && ring.sy == 0;
+      const int n = pole ? std::min<int>(1, ring.points.size()) : ring.points.size();
+      for (int j = 0; j < n; ++j) {
+        const Eigen::Vector3d w = world_[i] * ring.point(j);
+        const vtkIdType id = pp->InsertNextPoint(w.data());
+        verts->InsertNextCell(1, &id);
+        pointIds_.emplace_back(i, r, j);
+      }
+    }
+  }
+  pointsData_->SetPoints(pp);
+  pointsData_->SetVerts(verts);
+}
+
+void ModellerScene::setHighlight(const Selection& s) {
+  highlighted_ = s;
+  updateHighlight();
+}
+
+void ModellerScene::updateHighlight() {
+  vtkSmartPointer<vtkPoints> pts = floatPoints();
+  vtkNew<vtkCellArray> lines, verts;
+  const Selection& s = highlighted_;
+  const bool valid = s.segment >= 0 && s.segment < body_.size();
+  if (valid && (s.kind == Selection::Kind::Segment || s.kind == Selection::Kind::VerticalCurve)) {
+    addLine(pts, lines, world_[s.segment].translation(),
+            world_[s.segment] * Eigen::Vector3d(0, 0, body_.segment(s.segment).length));
+  }
+  if (valid && s.kind != Selection::Kind::Segment) {
+    // The ring curve (for a ring or a point) or the vertical curve.
+    for (const human::GridCurves::Curve& c : grid_.curves) {
+      if (c.segment != s.segment) continue;
+      const bool match = s.kind == Selection::Kind::VerticalCurve
+                             ? (c.ring < 0 && c.point == s.point)
+                             : (c.ring == s.ring && c.point < 0);
+      if (!match) continue;
+      const int segments = c.closed ? c.count : c.count - 1;
+      for (int k = 0; k < segments; ++k) {
+        addLine(pts, lines, grid_.points[c.first + k], grid_.points[c.first + (k + 1) % c.count]);
+      }
+    }
+  }
+  if (valid && s.kind == Selection::Kind::Point) {
+    const Eigen::Vector3d p = anchor(s);
+    const vtkIdType id = pts->InsertNextPoint(p.data());
+    verts->InsertNextCell(1, &id);
+  }
+  highlightData_->SetPoints(pts);
+  highlightData_->SetLines(lines);
+  highlightData_->SetVerts(verts);
+}
+
+void ModellerScene::setJointAxes(bool show, const Eigen::Isometry3d& fixed,
+                                 const Eigen::Isometry3d& turning, double size) {
+  axes_->SetVisibility(show);
+  if (!show) return;
+  vtkSmartPointer<vtkPoints> pts = floatPoints();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  // The fixed axes in pale colours and longer, the turning ones in full colour.
+  const unsigned char pale[3][3] = {{255, 170, 170}, {170, 235, 170}, {170, 190, 255}};
+  const unsigned char full[3][3] = {{220, 30, 30}, {20, 150, 20}, {30, 60, 230}};
+  for (int frame = 0; frame < 2; ++frame) {
+    const Eigen::Isometry3d& f = frame == 0 ? fixed : turning;
+    const double len = frame == 0 ? 1.25 * size : size;
+    for (int a = 0; a < 3; ++a) {
+      addLine(pts, lines, f.translation(), f * Eigen::Vector3d(Eigen::Vector3d::Unit(a) * len));
+      colours->InsertNextTypedTuple(frame == 0 ? pale[a] : full[a]);
+    }
+  }
+  axesData_->SetPoints(pts);
+  axesData_->SetLines(lines);
+  axesData_->GetCellData()->SetScalars(colours);
+}
+
+void ModellerScene::setShownSegments(std::vector<char> shown) {
+  if (shown == shown_) return;
+  shown_ = std::move(shown);
+  trianglesStale_ = true;
+  if (body_.size() == 0) return;
+  updateTriangles();
+  updateGrid();
+  updateSkeletonAndPoints();
+  updateHighlight();
+  recolour();
+}
+
+void ModellerScene::setSurfaceVisible(bool on) {
+  surfaceOn_ = on;
+  applyVisibility();
+}
+
+void ModellerScene::setGridVisible(bool on) {
+  gridOn_ = on;
+  applyVisibility();
+}
+
+void ModellerScene::setDragDetail(bool dragging) {
+  dragging_ = dragging;
+  applyVisibility();
+}
+
+void ModellerScene::applyVisibility() {
+  for (int v = 0; v < 4; ++v) {
+    const bool dragView =
+        std::find(dragViews_.begin(), dragViews_.end(), static_cast<View>(v)) != dragViews_.end();
+    const bool surface = surfaceOn_ && (!dragging_ || dragView);
+    surfaceActors_[v]->SetVisibility(surface);
+    // While dragging, a view without its surface shows the grid, as the thesis did (6.1).
+    gridActors_[v]->SetVisibility(gridOn_ || (dragging_ && !surface));
+  }
+  points_->SetVisibility(gridOn_ || dragging_);
+}
+
+void ModellerScene::hideCurve(const Selection& curve) {
+  if (curve.kind == Selection::Kind::VerticalCurve) {
+    hidden_.insert({curve.segment, -1, curve.point});
+  } else if (curve.kind == Selection::Kind::Ring || curve.kind == Selection::Kind::Point) {
+    hidden_.insert({curve.segment, curve.ring, -1});
+  } else {
+    return;
+  }
+  updateGrid();
+  recolour();
+}
+
+void ModellerScene::showAllCurves() {
+  hidden_.clear();
+  updateGrid();
+  recolour();
+}
+
+Selection ModellerScene::pointOfCell(vtkIdType cell) const {
+  Selection s;
+  if (cell < 0 || cell >= static_cast<vtkIdType>(pointIds_.size())) return s;
+  s.kind = Selection::Kind::Point;
+  std::tie(s.segment, s.ring, s.point) = pointIds_[cell];
+  return s;
+}
+
+Selection ModellerScene::curveOfCell(vtkIdType cell) const {
+  Selection s;
+  if (cell < 0 || cell >= static_cast<vtkIdType>(gridCellCurve_.size())) return s;
+  const human::GridCurves::Curve& c = grid_.curves[gridCellCurve_[cell]];
+  s.segment = c.segment;
+  if (c.ring >= 0) {
+    s.kind = Selection::Kind::Ring;
+    s.ring = c.ring;
+  } else {
+    s.kind = Selection::Kind::VerticalCurve;
+    s.point = c.point;
+  }
+  return s;
+}
+
+Selection ModellerScene::segmentOfCell(vtkIdType cell) const {
+  Selection s;
+  vtkDataArray* ids = skeletonData_->GetCellData()->GetArray("segment");
+  if (!ids || cell < 0 || cell >= ids->GetNumberOfTuples()) return s;
+  const int segment = static_cast<int>(ids->GetTuple1(cell));
+  if (segment < 0) return s;
+  s.kind = Selection::Kind::Segment;
+  s.segment = segment;
+  return s;
+}
+
+Eigen::Vector3d ModellerScene::anchor(const Selection& s) const {
+  if (s.segment < 0 || s.segment >= body_.size()) return Eigen::Vector3d::Zero();
+  const human::Segment& seg = body_.segment(s.segment);
+  const bool ring = s.ring >= 0 && s.ring < static_cast<int>(seg.rings.size());
+  if (s.kind == Selection::Kind::Point && ring && s.point >= 0 &&
+      s.point < static_cast<int>(seg.rings[s.ring].points.size())) {
+    return world_[s.segment] * seg.rings[s.ring].point(s.point);
+  }
+  if (s.kind == Selection::Kind::Ring && ring) {
+    return world_[s.segment] * seg.rings[s.ring].transform().translation();
+  }
+  return world_[s.segment] * Eigen::Vector3d(0, 0, seg.length / 2);
+}
+
+void ModellerScene::bounds(double out[6]) const {
+  double b[6];
+  bool any = false;
+  auto merge = [&](vtkPolyData* d) {
+    if (d->GetNumberOfPoints() == 0) return;
+    d->GetBounds(b);
+    for (int k = 0; k < 3; ++k) {
+      out[2 * k] = any ? std::min(out[2 * k], b[2 * k]) : b[2 * k];
+      out[2 * k + 1] = any ? std::max(out[2 * k + 1], b[2 * k + 1]) : b[2 * k + 1];
+    }
+    any = true;
+  };
+  merge(surface_);
+  merge(gridData_);
+  merge(skeletonData_);
+  if (!any) {
+    const double unit[6] = {-0.5, 0.5, -0.5, 0.5, 0, 1};
+    std::copy(unit, unit + 6, out);
+  }
+}
+
+}  // namespace human::widgets
