@@ -58,7 +58,9 @@ void CursorGlyph::show(Shape shape, int x, int y) {
     } else {
       letter_->GetTextProperty()->SetColor(0.05, 0.5, 0.1);
     }
-    letter_->SetPosition(x, y);
+    // Below and to the right of the pointer, as a cursor's shape hangs from its hot spot, so
+    // that what the pointer is on stays readable.
+    letter_->SetPosition(x + 16, y - 18);
     return;
   }
   if (shape == Shape::None) return;

@@ -243,12 +243,13 @@ void Modeller::release(Button button, int x, int y) {
   const bool wasHeld = leftHeld_;
   leftHeld_ = false;
   if (menu_->isOpen()) {
-    // Releasing over an action item does it; over a mode item (before the dwell), nothing.
+    // Releasing over an action item that the pointer was moved to does it; over a mode item
+    // (before the dwell), nothing.
     const int h = menu_->highlighted();
     const int id = h >= 0 ? menu_->item(h).id : 0;
     menu_->close();
     stopDwell();
-    if (id > 0 && id < kModeBase) perform(id);
+    if (id > 0 && id < kModeBase && menuMoved_) perform(id);
     updateStatus();
     updateCursor();
     render();
@@ -269,6 +270,7 @@ void Modeller::move(int x, int y, bool shift, bool ctrl) {
   if (menu_->isOpen()) {
     const int before = menu_->highlighted();
     if (menu_->hover(x, y) != before) {
+      menuMoved_ = true;
       startDwell();
       render();
     }
@@ -372,6 +374,7 @@ void Modeller::openMenu(int x, int y) {
   }
   const int* size = window_->GetSize();
   menu_->open(title, std::move(items), x, y, size[0], size[1]);
+  menuMoved_ = false;
   startDwell();
   updateStatus();
   updateCursor();
@@ -931,7 +934,8 @@ void Modeller::loadSlot() {
       } else {
         ok = editor_.applyRings(human::parseShapeSlot(text, path).rings);
       }
-      message_ = ok ? "loaded " + path : "not loaded: " + editor_.message();
+      message_ = ok ? "loaded " + std::filesystem::path(path).filename().string()
+                    : "not loaded: " + editor_.message();
     } catch (const std::exception& e) {
       message_ = std::string("not loaded: ") + e.what();
     }
@@ -955,12 +959,12 @@ void Modeller::saveSlot() {
           posture ? human::formatPostureSlot(human::postureOf(editor_.body()))
                   : human::formatShapeSlot(human::shapeOf(editor_.body(), selection_.segment));
       human::writeFileAtomically(path, text);
-      message_ = "saved " + path;
+      message_ = "saved " + std::filesystem::path(path).filename().string();
     } catch (const std::exception& e) {
       message_ = std::string("not saved: ") + e.what();
     }
+    refreshSlots();
   });
-  refreshSlots();
 }
 
 // --- HELP ----------------------------------------------------------------------------------
@@ -999,11 +1003,11 @@ std::string Modeller::helpScreenText() const {
       continue;  // in the table above
     }
     const std::string keys = keysOf(c.name);
-    rows.push_back(pad(keys.empty() ? "-" : keys, 20) + c.description);
+    rows.push_back(pad(keys.empty() ? "-" : keys, 22) + c.description);
   }
   const size_t half = (rows.size() + 1) / 2;
   for (size_t i = 0; i < half; ++i) {
-    o << pad(rows[i], 68);
+    o << pad(rows[i], 70);
     if (i + half < rows.size()) o << rows[i + half];
     o << "\n";
   }

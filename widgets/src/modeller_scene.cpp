@@ -26,7 +26,7 @@ namespace {
 constexpr unsigned char kFront[3] = {70, 130, 235};
 constexpr unsigned char kBack[3] = {230, 95, 95};
 constexpr double kHighlight[3] = {1.0, 0.85, 0.1};
-constexpr int kGridSamples = 8;  // samples a span of the grid curves
+constexpr int kGridSamples = 8, kDragGridSamples = 4;  // samples a span of the grid curves
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) {
@@ -63,7 +63,8 @@ void addLine(vtkPoints* pts, vtkCellArray* cells, const Eigen::Vector3d& a,
 
 }  // namespace
 
-ModellerScene::ModellerScene(ViewLayout& layout, int samples) : layout_(layout), tess_(samples) {
+ModellerScene::ModellerScene(ViewLayout& layout, int samples, int dragSamples)
+    : layout_(layout), tess_(samples), coarse_(dragSamples) {
   // The grid and the dots lie exactly on the surface: push the polygons back a little.
   vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
 
@@ -152,7 +153,12 @@ void ModellerScene::update(const human::Body& body, bool topology) {
 
 void ModellerScene::updateSurface(bool topology) {
   const auto t = Clock::now();
-  const human::Mesh& mesh = topology ? tess_.build(body_) : tess_.update(body_);
+  human::Tessellator& tess = dragging_ ? coarse_ : tess_;
+  const human::Mesh& mesh = topology ? tess.build(body_) : tess.update(body_);
+  if (active_ != &tess) {
+    active_ = &tess;
+    trianglesStale_ = true;
+  }
   const vtkIdType n = static_cast<vtkIdType>(mesh.positions.size());
   vtkPoints* pts = surface_->GetPoints();
   auto* normals = vtkFloatArray::SafeDownCast(surface_->GetPointData()->GetNormals());
@@ -176,12 +182,12 @@ void ModellerScene::updateSurface(bool topology) {
   }
   pts->Modified();
   normals->Modified();
-  if (trianglesStale_ || topology || tess_.stats().full) updateTriangles();
+  if (trianglesStale_ || topology || tess.stats().full) updateTriangles();
   surfaceSeconds_ = since(t);
 }
 
 void ModellerScene::updateTriangles() {
-  const human::Mesh& mesh = tess_.mesh();
+  const human::Mesh& mesh = active_->mesh();
   vtkNew<vtkTypeInt32Array> offsets, connectivity;
   offsets->Allocate(static_cast<vtkIdType>(mesh.triangles.size()) + 1);
   connectivity->Allocate(3 * static_cast<vtkIdType>(mesh.triangles.size()));
@@ -201,7 +207,7 @@ void ModellerScene::updateTriangles() {
 
 void ModellerScene::updateGrid() {
   const auto t = Clock::now();
-  grid_ = human::gridCurves(body_, kGridSamples, shown_);
+  grid_ = human::gridCurves(body_, dragging_ ? kDragGridSamples : kGridSamples, shown_);
   vtkSmartPointer<vtkPoints> pts = floatPoints();
   pts->SetNumberOfPoints(static_cast<vtkIdType>(grid_.points.size()));
   for (size_t i = 0; i < grid_.points.size(); ++i) {
@@ -334,7 +340,7 @@ void ModellerScene::updateHighlight() {
   if (valid && s.kind != Selection::Kind::Segment) {
     // The ring curve (for a ring or a point) or the vertical curve.
     for (const human::GridCurves::Curve& c : grid_.curves) {
-      if (c.segment != s.segment) continue;
+      if (c.segment != s.segment || hidden_.count({c.segment, c.ring, c.point})) continue;
       const bool match = s.kind == Selection::Kind::VerticalCurve
                              ? (c.ring < 0 && c.point == s.point)
                              : (c.ring == s.ring && c.point < 0);
@@ -402,7 +408,14 @@ void ModellerScene::setGridVisible(bool on) {
 }
 
 void ModellerScene::setDragDetail(bool dragging) {
+  if (dragging == dragging_) return;
   dragging_ = dragging;
+  if (body_.size() > 0) {
+    updateSurface(false);
+    updateGrid();
+    updateHighlight();
+    recolour();
+  }
   applyVisibility();
 }
 
@@ -412,8 +425,9 @@ void ModellerScene::applyVisibility() {
         std::find(dragViews_.begin(), dragViews_.end(), static_cast<View>(v)) != dragViews_.end();
     const bool surface = surfaceOn_ && (!dragging_ || dragView);
     surfaceActors_[v]->SetVisibility(surface);
-    // While dragging, a view without its surface shows the grid, as the thesis did (6.1).
-    gridActors_[v]->SetVisibility(gridOn_ || (dragging_ && !surface));
+    // While dragging, a view without its surface shows the grid, as the thesis did (6.1), and
+    // a view with its surface shows the surface alone.
+    gridActors_[v]->SetVisibility(dragging_ ? !surface : gridOn_);
   }
   points_->SetVisibility(gridOn_ || dragging_);
 }
@@ -427,12 +441,14 @@ void ModellerScene::hideCurve(const Selection& curve) {
     return;
   }
   updateGrid();
+  updateHighlight();
   recolour();
 }
 
 void ModellerScene::showAllCurves() {
   hidden_.clear();
   updateGrid();
+  updateHighlight();
   recolour();
 }
 

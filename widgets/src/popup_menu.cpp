@@ -41,11 +41,15 @@ void PopupMenu::open(const std::string& title, std::vector<Item> items, int x, i
   size_t chars = title_.size();
   for (const Item& i : items_) chars = std::max(chars, i.label.size());
   width_ = std::max(kMinWidth, static_cast<int>(chars) * kCharWidth + 2 * kPad);
-  const int titleH = title_.empty() ? 0 : kTitleHeight;
-  const int height = titleH + kItemHeight * static_cast<int>(items_.size());
-  // The first item's middle under the cursor, a little way in from the left edge.
+  const int n = static_cast<int>(items_.size());
+  // The first item's middle under the cursor, a little way in from the left edge; the others
+  // below it, or above it when there is no room below.
   left_ = std::clamp(x - kPad, 0, std::max(0, windowWidth - width_));
-  top_ = std::clamp(y + titleH + kItemHeight / 2, height, std::max(height, windowHeight));
+  y = std::clamp(y, kItemHeight / 2, std::max(kItemHeight / 2, windowHeight - kItemHeight / 2));
+  firstBottom_ = y - kItemHeight / 2;
+  flipped_ = firstBottom_ - (n - 1) * kItemHeight < 0;
+  const int highest = flipped_ ? firstBottom_ + n * kItemHeight : firstBottom_ + kItemHeight;
+  showTitle_ = !title_.empty() && highest + kTitleHeight <= windowHeight;
   open_ = true;
   highlighted_ = -1;
   hover(x, y);
@@ -60,11 +64,10 @@ void PopupMenu::close() {
 }
 
 void PopupMenu::itemBox(int index, int box[4]) const {
-  const int titleH = title_.empty() ? 0 : kTitleHeight;
   box[0] = left_;
   box[2] = left_ + width_;
-  box[3] = top_ - titleH - index * kItemHeight;
-  box[1] = box[3] - kItemHeight;
+  box[1] = firstBottom_ + (flipped_ ? index : -index) * kItemHeight;
+  box[3] = box[1] + kItemHeight;
 }
 
 int PopupMenu::hover(int x, int y) {
@@ -94,15 +97,19 @@ void PopupMenu::rebuild() {
     quads->InsertNextCell(4, ids);
     colours->InsertNextTypedTuple(c);
   };
-  const int titleH = title_.empty() ? 0 : kTitleHeight;
-  const int bottom = top_ - titleH - kItemHeight * size();
-  quad(left_ - 2, bottom - 2, left_ + width_ + 2, top_ + 2, kFrame);
-  if (titleH) quad(left_, top_ - titleH, left_ + width_, top_, kTitle);
+  const int titleH = showTitle_ ? kTitleHeight : 0;
+  int first[4], last[4];
+  itemBox(0, first);
+  itemBox(size() - 1, last);
+  const int bottom = std::min(first[1], last[1]);
+  const int itemsTop = std::max(first[3], last[3]);
+  const int top = itemsTop + titleH;
+  quad(left_ - 2, bottom - 2, left_ + width_ + 2, top + 2, kFrame);
+  if (titleH) quad(left_, itemsTop, left_ + width_, top, kTitle);
   for (int i = 0; i < size(); ++i) {
     int b[4];
     itemBox(i, b);
-    quad(b[0], b[1] + 1, b[2], b[3] - (i == 0 && !titleH ? 0 : 1),
-         i == highlighted_ ? kHot : kItem);
+    quad(b[0], b[1] + 1, b[2], b[3] - 1, i == highlighted_ ? kHot : kItem);
   }
   boxes_->SetPoints(pts);
   boxes_->SetPolys(quads);
@@ -125,7 +132,7 @@ void PopupMenu::rebuild() {
     t->GetTextProperty()->SetFontSize(13);
     t->GetTextProperty()->SetBold(true);
     t->GetTextProperty()->SetColor(0.10, 0.22, 0.12);
-    t->SetPosition(left_ + kPad / 2, top_ - titleH / 2.0);
+    t->SetPosition(left_ + kPad / 2, itemsTop + titleH / 2.0);
   }
   for (int i = 0; i < size(); ++i) {
     int b[4];

@@ -1,51 +1,131 @@
 #include "human/widgets/scene_picker.h"
 
-#include <vtkCell.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 namespace human::widgets {
 namespace {
 
-// Screen distance from (x, y) to the projection of a point, or of a line cell.
-Eigen::Vector2d project(vtkRenderer* r, const double p[3]) {
-  r->SetWorldPoint(p[0], p[1], p[2], 1);
-  r->WorldToDisplay();
-  const double* d = r->GetDisplayPoint();
-  return Eigen::Vector2d(d[0], d[1]);
+// World to display pixels (x, y) and depth (z in normalised device coordinates) for one view.
+class Projection {
+ public:
+  explicit Projection(vtkRenderer* r) {
+    const int* size = r->GetRenderWindow()->GetSize();
+    const double* vp = r->GetViewport();
+    x0_ = vp[0] * size[0];
+    y0_ = vp[1] * size[1];
+    w_ = (vp[2] - vp[0]) * size[0];
+    h_ = (vp[3] - vp[1]) * size[1];
+    vtkMatrix4x4* m =
+        r->GetActiveCamera()->GetCompositeProjectionTransformMatrix(w_ / std::max(h_, 1.0), -1, 1);
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) m_(i, j) = m->GetElement(i, j);
+    }
+  }
+  Eigen::Vector3d operator()(const double p[3]) const {
+    const Eigen::Vector4d q = m_ * Eigen::Vector4d(p[0], p[1], p[2], 1);
+    const double w = std::abs(q.w()) > 1e-300 ? q.w() : 1e-300;
+    return Eigen::Vector3d(x0_ + (q.x() / w + 1) * w_ / 2, y0_ + (q.y() / w + 1) * h_ / 2,
+                           q.z() / w);
+  }
+
+ private:
+  Eigen::Matrix4d m_;
+  double x0_, y0_, w_, h_;
+};
+
+struct Hit {
+  vtkIdType cell = -1;
+  double distance = std::numeric_limits<double>::infinity();
+  double depth = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();
+};
+
+// Nearer on the screen; within half a pixel, nearer the eye.
+bool better(double distance, double depth, const Hit& than) {
+  if (distance < than.distance - 0.5) return true;
+  if (distance > than.distance + 0.5) return false;
+  return depth < than.depth;
 }
 
-double distanceToCell(vtkRenderer* r, vtkActor* actor, vtkIdType cell, double x, double y) {
-  auto* data = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
-  if (!data || cell < 0 || cell >= data->GetNumberOfCells()) {
-    return std::numeric_limits<double>::infinity();
+vtkPolyData* dataOf(vtkActor* actor) {
+  if (!actor || !actor->GetVisibility() || !actor->GetPickable()) return nullptr;
+  return vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
+}
+
+// The nearest vertex cell (each holds one point) within `tolerance` pixels.
+Hit nearestVertex(vtkActor* actor, const Projection& project, const Eigen::Vector2d& q,
+                  double tolerance) {
+  Hit best;
+  vtkPolyData* data = dataOf(actor);
+  if (!data) return best;
+  vtkCellArray* verts = data->GetVerts();
+  vtkIdType n;
+  const vtkIdType* ids;
+  verts->InitTraversal();
+  for (vtkIdType c = 0; verts->GetNextCell(n, ids); ++c) {
+    if (n < 1) continue;
+    double p[3];
+    data->GetPoint(ids[0], p);
+    const Eigen::Vector3d s = project(p);
+    if (s.z() < -1 || s.z() > 1) continue;  // outside the clipping range
+    const double d = (s.head<2>() - q).norm();
+    if (d <= tolerance && better(d, s.z(), best)) {
+      best.cell = c;
+      best.distance = d;
+      best.depth = s.z();
+      best.at = Eigen::Vector3d(p[0], p[1], p[2]);
+    }
   }
-  vtkCell* c = data->GetCell(cell);
-  const Eigen::Vector2d q(x, y);
-  double p[3];
-  data->GetPoint(c->GetPointId(0), p);
-  const Eigen::Vector2d a = project(r, p);
-  if (c->GetNumberOfPoints() < 2) return (q - a).norm();
-  data->GetPoint(c->GetPointId(1), p);
-  const Eigen::Vector2d b = project(r, p);
-  const Eigen::Vector2d ab = b - a;
-  const double t =
-      ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0;
-  return (q - (a + t * ab)).norm();
+  return best;
+}
+
+// The nearest two-point line cell within `tolerance` pixels, and the world point under q.
+Hit nearestLine(vtkActor* actor, const Projection& project, const Eigen::Vector2d& q,
+                double tolerance) {
+  Hit best;
+  vtkPolyData* data = dataOf(actor);
+  if (!data) return best;
+  vtkCellArray* lines = data->GetLines();
+  vtkIdType n;
+  const vtkIdType* ids;
+  lines->InitTraversal();
+  for (vtkIdType c = 0; lines->GetNextCell(n, ids); ++c) {
+    if (n < 2) continue;
+    double a[3], b[3];
+    data->GetPoint(ids[0], a);
+    data->GetPoint(ids[1], b);
+    const Eigen::Vector3d sa = project(a), sb = project(b);
+    if ((sa.z() < -1 && sb.z() < -1) || (sa.z() > 1 && sb.z() > 1)) continue;
+    const Eigen::Vector2d ab = sb.head<2>() - sa.head<2>();
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((q - sa.head<2>()).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (q - (sa.head<2>() + t * ab)).norm();
+    const double z = sa.z() + t * (sb.z() - sa.z());
+    if (d <= tolerance && better(d, z, best)) {
+      best.cell = c;
+      best.distance = d;
+      best.depth = z;
+      best.at = Eigen::Vector3d(a[0], a[1], a[2]) +
+                t * (Eigen::Vector3d(b[0], b[1], b[2]) - Eigen::Vector3d(a[0], a[1], a[2]));
+    }
+  }
+  return best;
 }
 
 }  // namespace
 
 ScenePicker::ScenePicker(ViewLayout& layout, ModellerScene& scene)
-    : layout_(layout), scene_(scene) {
-  picker_ = vtkSmartPointer<vtkCellPicker>::New();
-  picker_->PickFromListOn();
-  picker_->PickClippingPlanesOff();
-}
+    : layout_(layout), scene_(scene) {}
 
 void ScenePicker::setTolerances(double points, double lines) {
   pointTolerance_ = points;
@@ -55,42 +135,32 @@ void ScenePicker::setTolerances(double points, double lines) {
 Selection ScenePicker::pick(View view, int x, int y, Eigen::Vector3d* where) {
   const auto t0 = std::chrono::steady_clock::now();
   vtkRenderer* renderer = layout_.renderer(view);
-  struct Hit {
-    Selection s;
-    double distance = std::numeric_limits<double>::infinity();
-    Eigen::Vector3d at = Eigen::Vector3d::Zero();
-  };
-  auto attempt = [&](vtkActor* actor, double tolerance, auto toSelection) {
-    Hit h;
-    if (!actor || !actor->GetVisibility() || !actor->GetPickable()) return h;
-    picker_->InitializePickList();
-    picker_->AddPickList(actor);
-    picker_->SetTolerance(tolerance);
-    if (!picker_->Pick(x, y, 0, renderer)) return h;
-    const vtkIdType cell = picker_->GetCellId();
-    h.s = toSelection(cell);
-    if (h.s.empty()) return h;
-    h.distance = distanceToCell(renderer, actor, cell, x, y);
-    picker_->GetPickPosition(h.at.data());
-    return h;
-  };
-  const Hit point = attempt(scene_.pointsActor(), pointTolerance_,
-                            [&](vtkIdType c) { return scene_.pointOfCell(c); });
-  const Hit segment = attempt(scene_.skeletonActor(), lineTolerance_,
-                              [&](vtkIdType c) { return scene_.segmentOfCell(c); });
-  const Hit curve = attempt(scene_.gridActor(view), lineTolerance_,
-                            [&](vtkIdType c) { return scene_.curveOfCell(c); });
-  // A control point right under the cursor wins; otherwise the nearest object on the screen,
-  // points before segments before curves when equally near.
-  const Hit* best = &point;
-  if (point.distance > kPointPriorityPixels) {
-    for (const Hit* h : {&segment, &curve}) {
-      if (h->distance < best->distance) best = h;
-    }
+  const int* size = renderer->GetRenderWindow()->GetSize();
+  const double diagonal = std::hypot(size[0], size[1]);
+  const Projection project(renderer);
+  const Eigen::Vector2d q(x, y);
+
+  const Hit point = nearestVertex(scene_.pointsActor(), project, q, pointTolerance_ * diagonal);
+  const Hit segment = nearestLine(scene_.skeletonActor(), project, q, lineTolerance_ * diagonal);
+  const Hit curve = nearestLine(scene_.gridActor(view), project, q, lineTolerance_ * diagonal);
+
+  Selection s;
+  const Hit* best = nullptr;
+  if (point.cell >= 0 && point.distance <= kPointPriorityPixels) {
+    best = &point;
+    s = scene_.pointOfCell(point.cell);
+  } else {
+    // Points first, then segments, then curves when equally near.
+    if (point.cell >= 0) best = &point;
+    if (segment.cell >= 0 && (!best || segment.distance < best->distance - 0.5)) best = &segment;
+    if (curve.cell >= 0 && (!best || curve.distance < best->distance - 0.5)) best = &curve;
+    if (best == &point) s = scene_.pointOfCell(point.cell);
+    if (best == &segment) s = scene_.segmentOfCell(segment.cell);
+    if (best == &curve) s = scene_.curveOfCell(curve.cell);
   }
+  if (where && best) *where = best->at;
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (where) *where = best->at;
-  return best->s;
+  return s;
 }
 
 }  // namespace human::widgets

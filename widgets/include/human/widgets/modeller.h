@@ -143,6 +143,7 @@ class Modeller {
   Mode mode_ = Mode::Pick;
   bool fromKey_ = false;  // the mode was entered with a key: motion without a button drives it
   bool leftHeld_ = false;
+  bool menuMoved_ = false;  // the pointer moved to the highlighted item after the menu opened
   bool busy_ = false;
   Selection selection_;
   View pickView_ = View::Front, activeView_ = View::Front;

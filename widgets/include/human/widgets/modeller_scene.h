@@ -36,8 +36,9 @@ struct Selection {
 /// with Tessellator::update, so a posture change re-evaluates only what changed shape.
 class ModellerScene {
  public:
-  /// Adds its actors to the layout's renderers. `samples` per patch edge for the surface.
-  explicit ModellerScene(ViewLayout& layout, int samples = 9);
+  /// Adds its actors to the layout's renderers. `samples` per patch edge for the surface, and
+  /// `dragSamples` for the surface shown while dragging.
+  explicit ModellerScene(ViewLayout& layout, int samples = 9, int dragSamples = 5);
   ModellerScene(const ModellerScene&) = delete;
   ModellerScene& operator=(const ModellerScene&) = delete;
 
@@ -55,8 +56,9 @@ class ModellerScene {
   void setGridVisible(bool on);
   bool surfaceVisible() const { return surfaceOn_; }
   bool gridVisible() const { return gridOn_; }
-  /// While dragging, the shaded surface is drawn in these views only (the others show the
-  /// grid); all views when false.
+  /// While dragging, the shaded surface is drawn coarser and in the drag views only, the grid
+  /// with fewer samples and in the other views only (thesis 6.1: the tube is replaced by the
+  /// grid while the posture changes). Off: everything at full detail.
   void setDragDetail(bool dragging);
   void setDragSurfaceViews(std::vector<View> views) { dragViews_ = std::move(views); }
 
@@ -107,7 +109,8 @@ class ModellerScene {
   ViewLayout& layout_;
   human::Body body_;
   std::vector<Eigen::Isometry3d> world_;
-  human::Tessellator tess_;
+  human::Tessellator tess_, coarse_;
+  const human::Tessellator* active_ = nullptr;  // the one whose mesh the surface shows
   human::GridCurves grid_;
   std::vector<int> gridCellCurve_;  // line cell -> curve index in grid_
   std::vector<int> pointCell_;      // vertex cell -> (segment, ring, point) packed below

@@ -13,7 +13,8 @@
 namespace human::widgets {
 
 /// A column of items with an optional title row. It opens with its first item under the
-/// cursor, so that holding the button without moving chooses the first item.
+/// cursor, so that holding the button without moving chooses the first item; near the bottom
+/// of the window the other items go upwards instead of downwards.
 class PopupMenu {
  public:
   struct Item {
@@ -49,7 +50,8 @@ class PopupMenu {
   std::string title_;
   bool open_ = false;
   int highlighted_ = -1;
-  int left_ = 0, top_ = 0, width_ = 0;
+  int left_ = 0, firstBottom_ = 0, width_ = 0;
+  bool flipped_ = false, showTitle_ = true;
   vtkSmartPointer<vtkPolyData> boxes_;
   vtkSmartPointer<vtkActor2D> background_;
   std::vector<vtkSmartPointer<vtkTextActor>> labels_;
