@@ -52,3 +52,7 @@ add_executable(bench_subdivision bench/bench_subdivision.cpp unit/test_models.cp
 target_include_directories(bench_subdivision PRIVATE unit)
 target_link_libraries(bench_subdivision PRIVATE human_core benchmark::benchmark)
 target_compile_definitions(bench_subdivision PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
+
+if(HUMAN_WITH_VTK)
+  add_subdirectory(interaction)
+endif()

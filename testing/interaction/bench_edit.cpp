@@ -1,0 +1,181 @@
+// human_edit_bench: frame times of the modeller at 1280x800 while a MOVE JOINT drag is
+// replayed, beside the frame time of the same window with an empty scene (the renderer's
+// floor, measured in the same run), and the latency of picking in each view.
+//   human_edit_bench [--frames N] [--size WxH] [--samples S] [--segment NAME]
+#include <vtkPropCollection.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkTextActor.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scenarios.h"
+
+namespace {
+
+namespace hw = human::widgets;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+struct Stats {
+  double median = 0, p90 = 0, max = 0;
+};
+
+Stats stats(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.median = v[v.size() / 2];
+  s.p90 = v[std::min(v.size() - 1, v.size() * 9 / 10)];
+  s.max = v.back();
+  return s;
+}
+
+// One frame of the same window with every prop of every renderer hidden: the cost of the
+// layout alone (the floor). Taken between the frames it is compared with, so that both see the
+// same load on the machine.
+// With `furniture` false, the layout's labels and text strips are hidden as well.
+double emptyFrame(hw::ModellerWindow& w, bool furniture = true) {
+  std::vector<std::pair<vtkProp*, int>> hidden;
+  vtkRendererCollection* rs = w.window()->GetRenderers();
+  rs->InitTraversal();
+  while (vtkRenderer* r = rs->GetNextItem()) {
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp()) {
+      if (furniture && vtkTextActor::SafeDownCast(p) && !r->GetInteractive()) continue;
+      if (furniture && vtkTextActor::SafeDownCast(p) && r->GetLayer() == 0) continue;
+      hidden.emplace_back(p, p->GetVisibility());
+      p->VisibilityOff();
+    }
+  }
+  const auto t0 = Clock::now();
+  w.window()->Render();
+  const double t = seconds(t0);
+  // A prop shown in several renderers was recorded once visible, then hidden: restore backwards.
+  for (auto it = hidden.rbegin(); it != hidden.rend(); ++it) it->first->SetVisibility(it->second);
+  return t;
+}
+
+// A MOVE JOINT drag: press on the segment in FRONT, hold for the menu's first item, then
+// `frames` motion events of 2 pixels; each event renders, as in the live modeller.
+Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double* surface,
+           std::vector<double>& floor, std::vector<double>& t) {
+  hw::Modeller& m = w.modeller();
+  human::testing::Places at(m);
+  human::testing::EventScript e(w.interactor());
+  const Eigen::Vector2i p = at.findSegment(hw::View::Front, segment);
+  e.move(p.x(), p.y());
+  e.press(hw::Button::Left);
+  e.timer();
+  std::vector<double> s;
+  for (int k = 0; k < frames; ++k) {
+    const int dx = (k / 20) % 2 ? -2 : 2;
+    floor.push_back(emptyFrame(w));
+    const auto t0 = Clock::now();
+    e.move(e.x() + dx, e.y() + (k % 40 < 20 ? 1 : -1));
+    t.push_back(seconds(t0));
+    s.push_back(m.scene().lastSurfaceSeconds() + m.scene().lastGridSeconds());
+  }
+  e.release(hw::Button::Left);
+  *surface = stats(s).median;
+  return stats(t);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 120, width = 1280, height = 800, samples = 9;
+  std::string only;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[++i], "%dx%d", &width, &height);
+    if (!std::strcmp(argv[i], "--samples")) samples = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--segment")) only = argv[++i];
+  }
+  human::testing::ensureXServer();
+  hw::ModellerOptions options;
+  options.slotDirectory = "/nonexistent";
+  options.samples = samples;
+  hw::ModellerWindow w(human::testing::defaultFigure(), options, hw::KeyBindings::defaults(), width,
+                       height, false);
+  hw::Modeller& m = w.modeller();
+  for (int k = 0; k < 5; ++k) w.window()->Render();  // warm up (shader compilation)
+
+  std::printf("human_edit_bench: %dx%d, default figure, %d frames each, samples %d\n", width,
+              height, frames, options.samples);
+  std::printf("%-44s %8s %8s %8s\n", "", "median", "p90", "max");
+  auto row = [](const char* what, const Stats& s) {
+    std::printf("%-44s %6.1f ms %6.1f ms %6.1f ms\n", what, 1e3 * s.median, 1e3 * s.p90,
+                1e3 * s.max);
+  };
+  {
+    std::vector<double> still, floor, bare;
+    for (int k = 0; k < std::max(4, frames / 6); ++k) {
+      bare.push_back(emptyFrame(w, false));
+      floor.push_back(emptyFrame(w));
+      const auto t0 = Clock::now();
+      w.window()->Render();
+      still.push_back(seconds(t0));
+    }
+    row("no props at all (backgrounds only)", stats(bare));
+    row("empty scene: layout, labels, strips (floor)", stats(floor));
+    row("whole figure, still (PICK)", stats(still));
+  }
+  for (const char* segment : {"right_upper_arm", "right_thigh", "pelvis"}) {
+    if (!only.empty() && only != segment) continue;
+    double surface = 0;
+    std::vector<double> floor;
+    std::vector<double> dragged;
+    const Stats d = drag(w, segment, frames, &surface, floor, dragged);
+    std::vector<double> ratios;
+    for (size_t k = 0; k < floor.size(); ++k) ratios.push_back(dragged[k] / floor[k]);
+    const double ratio = stats(ratios).median;
+    const Stats f = stats(floor);
+    char label[96];
+    std::snprintf(label, sizeof label, "MOVE JOINT drag, %s", segment);
+    row(label, d);
+    std::snprintf(label, sizeof label, "  empty scene, frames taken in between");
+    row(label, f);
+    std::printf(
+        "%-44s %6.2f x the floor (median of the %zu frame pairs; surface and grid "
+        "update %.2f ms a frame)\n",
+        "", ratio, floor.size(), 1e3 * surface);
+    m.execute("mode.cancel", 0, 0);  // unpick: every segment drawn again
+  }
+
+  // Picking latency: at segments, control points and empty places in each view.
+  std::mt19937 rng(7);
+  for (hw::View v : {hw::View::Front, hw::View::Side, hw::View::Top, hw::View::Global}) {
+    const double* vp = m.layout().renderer(v)->GetViewport();
+    std::uniform_int_distribution<int> xs(static_cast<int>(vp[0] * width) + 12,
+                                          static_cast<int>(vp[2] * width) - 12);
+    std::uniform_int_distribution<int> ys(static_cast<int>(vp[1] * height) + 12,
+                                          static_cast<int>(vp[3] * height) - 12);
+    std::vector<double> t;
+    human::testing::Places at(m);
+    for (const char* s : {"right_thigh", "right_forearm", "head", "pelvis"}) {
+      const Eigen::Vector2i p = at.segment(v, s, 0.5);
+      m.picker().pick(v, p.x(), p.y());
+      t.push_back(m.picker().lastSeconds());
+    }
+    for (int k = 0; k < 100; ++k) {
+      m.picker().pick(v, xs(rng), ys(rng));
+      t.push_back(m.picker().lastSeconds());
+    }
+    char label[64];
+    std::snprintf(label, sizeof label, "pick in %s", hw::viewLabel(v));
+    row(label, stats(t));
+  }
+  return 0;
+}

@@ -1,0 +1,170 @@
+#include "harness.h"
+
+#include <vtkCommand.h>
+#include <vtkImageData.h>
+#include <vtkImageDifference.h>
+#include <vtkImageExtractComponents.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+
+#include "human/io.h"
+#include "human/widgets/png_output.h"
+#include "private_x_server.h"
+
+namespace human::testing {
+
+namespace hw = human::widgets;
+
+void ensureXServer() {
+  static std::optional<human::app::PrivateXServer> server;
+  if (!server && human::app::PrivateXServer::needed()) server.emplace(1920, 1200, false);
+}
+
+human::Body defaultFigure() {
+  return human::loadBody(std::string(HUMAN_DATA_DIR) + "/default.json");
+}
+
+std::unique_ptr<hw::ModellerWindow> openModeller(const human::Body& body, int width, int height,
+                                                 const std::string& slotDirectory) {
+  ensureXServer();
+  hw::ModellerOptions options;
+  options.slotDirectory = slotDirectory;
+  return std::make_unique<hw::ModellerWindow>(body, options, hw::KeyBindings::defaults(), width,
+                                              height, true);
+}
+
+void EventScript::send(unsigned long event, int keycode, const char* keysym) {
+  i_->SetEventInformation(x_, y_, ctrl_, shift_, static_cast<char>(keycode), keysym ? 1 : 0,
+                          keysym);
+  i_->InvokeEvent(event, nullptr);
+}
+
+void EventScript::move(int x, int y) {
+  x_ = x;
+  y_ = y;
+  send(vtkCommand::MouseMoveEvent);
+}
+
+void EventScript::glide(int x, int y, int steps) {
+  const int x0 = x_, y0 = y_;
+  for (int k = 1; k <= steps; ++k) {
+    move(x0 + (x - x0) * k / steps, y0 + (y - y0) * k / steps);
+  }
+}
+
+void EventScript::press(hw::Button b) {
+  send(b == hw::Button::Left     ? vtkCommand::LeftButtonPressEvent
+       : b == hw::Button::Middle ? vtkCommand::MiddleButtonPressEvent
+                                 : vtkCommand::RightButtonPressEvent);
+}
+
+void EventScript::release(hw::Button b) {
+  send(b == hw::Button::Left     ? vtkCommand::LeftButtonReleaseEvent
+       : b == hw::Button::Middle ? vtkCommand::MiddleButtonReleaseEvent
+                                 : vtkCommand::RightButtonReleaseEvent);
+}
+
+void EventScript::click(hw::Button b) {
+  press(b);
+  release(b);
+}
+
+void EventScript::key(const std::string& keysym, bool ctrl, bool shift) {
+  ctrl_ = ctrl;
+  shift_ = shift;
+  int code = keysym.size() == 1 ? keysym[0] : 0;
+  if (ctrl && code >= 'a' && code <= 'z') code = code - 'a' + 1;  // what X gives for ctrl+z
+  send(vtkCommand::KeyPressEvent, code, keysym.c_str());
+  if (code) send(vtkCommand::CharEvent, code, keysym.c_str());
+  send(vtkCommand::KeyReleaseEvent, code, keysym.c_str());
+  ctrl_ = shift_ = false;
+}
+
+void EventScript::timer() { send(vtkCommand::TimerEvent); }
+
+void EventScript::wheel(int steps) {
+  for (int k = 0; k < std::abs(steps); ++k) {
+    send(steps > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent);
+  }
+}
+
+Eigen::Vector2i onScreen(hw::Modeller& m, hw::View view, const Eigen::Vector3d& world) {
+  const Eigen::Vector2d p = m.toDisplay(view, world);
+  return Eigen::Vector2i(static_cast<int>(std::lround(p.x())),
+                         static_cast<int>(std::lround(p.y())));
+}
+
+Eigen::Vector2i onScreen(hw::Modeller& m, hw::View view, const hw::Selection& s) {
+  return onScreen(m, view, m.scene().anchor(s));
+}
+
+namespace {
+
+vtkSmartPointer<vtkImageData> readRgb(const std::string& path) {
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(path.c_str())) return nullptr;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkNew<vtkImageExtractComponents> rgb;
+  rgb->SetInputData(reader->GetOutput());
+  rgb->SetComponents(0, 1, 2);
+  rgb->Update();
+  return rgb->GetOutput();
+}
+
+}  // namespace
+
+std::string logPath(const std::string& name) {
+  return std::string(HUMAN_INTERACTION_DIR) + "/logs/" + name + ".log";
+}
+
+std::string scratchDirectory(const std::string& name) {
+  const std::string dir = std::string(HUMAN_SCRATCH_DIR) + "/" + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+::testing::AssertionResult matchesBaseline(hw::ModellerWindow& w, const std::string& name,
+                                           double threshold) {
+  std::filesystem::create_directories(HUMAN_SCRATCH_DIR);
+  const std::string candidate = std::string(HUMAN_SCRATCH_DIR) + "/" + name + ".png";
+  const std::string baseline = std::string(HUMAN_INTERACTION_DIR) + "/baselines/" + name + ".png";
+  w.screenshot(candidate);
+  if (!std::filesystem::exists(baseline)) {
+    return ::testing::AssertionFailure()
+           << "no baseline " << baseline << "; the window is in " << candidate
+           << ": look at it, and copy it there if it shows what a user should see";
+  }
+  vtkSmartPointer<vtkImageData> a = readRgb(candidate), b = readRgb(baseline);
+  if (!a || !b)
+    return ::testing::AssertionFailure() << "cannot read " << candidate << " or " << baseline;
+  const int* da = a->GetDimensions();
+  const int* db = b->GetDimensions();
+  if (da[0] != db[0] || da[1] != db[1]) {
+    return ::testing::AssertionFailure()
+           << "size " << da[0] << "x" << da[1] << ", baseline " << db[0] << "x" << db[1];
+  }
+  vtkNew<vtkImageDifference> diff;
+  diff->SetInputData(a);
+  diff->SetImageData(b);
+  diff->SetThreshold(105);
+  diff->Update();
+  const double error = diff->GetThresholdedError();
+  if (error <= threshold) return ::testing::AssertionSuccess();
+  const std::string diffPath = std::string(HUMAN_SCRATCH_DIR) + "/" + name + ".diff.png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(diffPath.c_str());
+  writer->SetInputConnection(diff->GetOutputPort());
+  writer->Write();
+  return ::testing::AssertionFailure()
+         << name << ": thresholded error " << error << " > " << threshold << "; candidate "
+         << candidate << ", difference " << diffPath;
+}
+
+}  // namespace human::testing
