@@ -5,6 +5,7 @@ add_executable(human_unit_tests
   unit/basis_test.cpp
   unit/body_test.cpp
   unit/compare_test.cpp
+  unit/editor_test.cpp
   unit/io_test.cpp
   unit/shapes_test.cpp
   unit/subdivision_test.cpp

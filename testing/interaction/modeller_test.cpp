@@ -2,7 +2,10 @@
 // mode of table 3-1, with the model's state checked afterwards and the window compared with a
 // baseline image. Then picking in each of the four views, and a random-event test.
 #include <gtest/gtest.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
 #include <vtkRenderer.h>
 
 #include <cmath>
@@ -419,6 +422,61 @@ TEST_F(Replay, MirrorPostureMovesTheLeftThighWithTheRight) {
   EXPECT_TRUE(m().mirrorPosture());
   m().editor().undo();
   expectUnchanged();
+}
+
+TEST_F(Replay, AfterViewingThePointerGoesBackToThePickedPoint) {
+  ht::Places at(m());
+  ht::EventScript e = script();
+  const int j = at.frontPoint(View::Front, "right_thigh", 3);
+  const Eigen::Vector2i p = at.findPoint(View::Front, "right_thigh", 3, j);
+  e.move(p.x(), p.y());
+  e.click(Button::Left);  // pick the point, no mode
+  ASSERT_EQ(m().selection().kind, K::Point);
+  const Eigen::Vector2i q = at.empty(View::Front);
+  e.move(q.x(), q.y());
+  e.press(Button::Left);
+  e.timer();
+  ASSERT_EQ(m().mode(), Mode::ChangeView);
+  e.glide(q.x() + 40, q.y() - 25, 5);
+  e.click(Button::Middle);
+  e.release(Button::Left);
+  // Thesis 6.1: the pointer returns to the picked point, where it now is on the screen.
+  const Eigen::Vector2i now = ht::onScreen(m(), View::Front, m().scene().anchor(m().selection()));
+  const int* pos = w_->interactor()->GetEventPosition();
+  EXPECT_EQ(Eigen::Vector2i(pos[0], pos[1]), now);
+  EXPECT_NE(now, p) << "the view moved, and the point with it";
+}
+
+TEST_F(Replay, TheCursorIsAnHourglassWhileBusyAndABoxWhileAttached) {
+  std::vector<hw::CursorGlyph::Shape> shapes;
+  vtkNew<vtkCallbackCommand> onRender;
+  struct Context {
+    std::vector<hw::CursorGlyph::Shape>* shapes;
+    hw::Modeller* m;
+  } context{&shapes, &m()};
+  onRender->SetClientData(&context);
+  onRender->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+    auto* c = static_cast<Context*>(data);
+    c->shapes->push_back(c->m->cursorShape());
+  });
+  w_->window()->AddObserver(vtkCommand::StartEvent, onRender);
+  ht::Places at(m());
+  ht::EventScript e = script();
+  const Eigen::Vector2i p = at.findRing(View::Global, "right_upper_arm", 2);
+  e.move(p.x(), p.y());
+  e.click(Button::Left);
+  EXPECT_EQ(m().cursorShape(), hw::CursorGlyph::Shape::None) << "the arrow in PICK";
+  shapes.clear();
+  e.key("i");  // insert a ring: a full rebuild
+  EXPECT_NE(std::find(shapes.begin(), shapes.end(), hw::CursorGlyph::Shape::Hourglass),
+            shapes.end());
+  EXPECT_EQ(m().cursorShape(), hw::CursorGlyph::Shape::None);
+  e.key("t");  // MOVE RING from the keyboard: attached to the mouse
+  EXPECT_EQ(m().mode(), Mode::MoveRing);
+  EXPECT_EQ(m().cursorShape(), hw::CursorGlyph::Shape::Box);
+  e.key("Escape");
+  EXPECT_EQ(m().mode(), Mode::Pick);
+  w_->window()->RemoveObserver(onRender);
 }
 
 // --- picking in each view ------------------------------------------------------------------

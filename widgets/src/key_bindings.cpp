@@ -72,15 +72,24 @@ std::string KeyBindings::chord(const std::string& keysym, bool ctrl, bool shift,
 
 std::string KeyBindings::normalise(const std::string& text) {
   bool ctrl = false, shift = false, alt = false;
-  std::string key;
-  std::stringstream in(text);
+  // "ctrl++" binds the plus key: a trailing "+" after a separator is the key itself.
+  std::string modifiers = text, key;
+  if (text == "+") {
+    modifiers.clear();
+    key = "+";
+  } else if (text.size() >= 2 && text.compare(text.size() - 2, 2, "++") == 0) {
+    modifiers = text.substr(0, text.size() - 2);
+    key = "+";
+  } else {
+    const size_t at = text.rfind('+');
+    key = at == std::string::npos ? text : text.substr(at + 1);
+    modifiers = at == std::string::npos ? "" : text.substr(0, at);
+  }
+  if (key.empty()) return "";
+  std::stringstream in(modifiers);
   std::string part;
-  std::vector<std::string> parts;
-  while (std::getline(in, part, '+')) parts.push_back(part);
-  if (!text.empty() && text.back() == '+') parts.push_back("+");  // "ctrl++"
-  if (parts.empty()) return "";
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    const std::string m = lower(parts[i]);
+  while (!modifiers.empty() && std::getline(in, part, '+')) {
+    const std::string m = lower(part);
     if (m == "ctrl" || m == "control") {
       ctrl = true;
     } else if (m == "shift") {
@@ -91,8 +100,6 @@ std::string KeyBindings::normalise(const std::string& text) {
       return "";
     }
   }
-  key = parts.back();
-  if (key.empty()) return "";
   return chord(key, ctrl, shift, alt);
 }
 

@@ -78,7 +78,7 @@ void runModeller(const human::Body& body, const ModellerOptions& modeller, const
   ModellerWindow w(body, modeller, keys, options.width, options.height, options.exitAfterPlay);
   if (!options.record.empty()) w.record(options.record);
   if (!options.play.empty()) w.play(options.play, true, !options.exitAfterPlay);
-  if (!options.exitAfterPlay) w.run();
+  if (!options.exitAfterPlay && !w.modeller().quitRequested()) w.run();
   if (!options.screenshot.empty()) w.screenshot(options.screenshot);
   if (options.exitAfterPlay && !options.saveModel.empty()) {
     human::saveBody(w.modeller().editor().body(), options.saveModel);
