@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "human/editor.h"
 #include "human/io.h"
 #include "human/mesh.h"
 #include "human/shapes.h"
@@ -239,7 +240,8 @@ int runEdit(const EditArgs& args) {
       args.slots.empty() ? xdgDir("XDG_DATA_HOME", ".local/share") + "/human/slots" : args.slots;
   options.menuDwellSeconds = args.dwell;
   options.samples = args.samples;
-  // The hook for SHAPE(orientation) (issue 3) goes here: options.shapeHook.
+  // MOVE JOINT and loaded postures shape the joints with the model's standard shapes.
+  options.shapeHook = human::jointShapesHook(human::loadBodyJointShapes(body, model));
 
   hw::EditOptions edit;
   edit.width = args.width;

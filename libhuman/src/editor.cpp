@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "human/tessellate.h"
 
@@ -488,6 +489,22 @@ bool Editor::sameSegment(const Segment& a, const Segment& b) {
     if (!sameRing(a.rings[r], b.rings[r])) return false;
   }
   return true;
+}
+
+Editor::ShapeHook jointShapesHook(std::vector<JointShapes> joints) {
+  auto shared = std::make_shared<const std::vector<JointShapes>>(std::move(joints));
+  return [shared](Body& body, int segment) {
+    for (const JointShapes& j : *shared) {
+      const std::vector<int> s = j.segmentsIn(body);  // parent, child
+      if (s[0] != segment && s[1] != segment) continue;
+      // After a ring was inserted or deleted the standards no longer fit the joint's segments:
+      // that joint keeps its rings as they are (setShapeState checks before it writes).
+      try {
+        j.apply(body);
+      } catch (const ModelError&) {
+      }
+    }
+  };
 }
 
 }  // namespace human

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "human/editor.h"
 #include "human/io.h"
 #include "human/widgets/png_output.h"
 #include "private_x_server.h"
@@ -25,8 +26,18 @@ void ensureXServer() {
   if (!server && human::app::PrivateXServer::needed()) server.emplace(1920, 1200, false);
 }
 
+namespace {
+const std::string kDefaultFigure = std::string(HUMAN_DATA_DIR) + "/default.json";
+}
+
+std::vector<human::JointShapes> defaultJointShapes() {
+  return human::loadBodyJointShapes(human::loadBody(kDefaultFigure), kDefaultFigure);
+}
+
 human::Body defaultFigure() {
-  return human::loadBody(std::string(HUMAN_DATA_DIR) + "/default.json");
+  human::Body body = human::loadBody(kDefaultFigure);
+  human::applyJointShapes(body, defaultJointShapes());
+  return body;
 }
 
 std::unique_ptr<hw::ModellerWindow> openModeller(const human::Body& body, int width, int height,
@@ -34,6 +45,7 @@ std::unique_ptr<hw::ModellerWindow> openModeller(const human::Body& body, int wi
   ensureXServer();
   hw::ModellerOptions options;
   options.slotDirectory = slotDirectory;
+  options.shapeHook = human::jointShapesHook(defaultJointShapes());
   return std::make_unique<hw::ModellerWindow>(body, options, hw::KeyBindings::defaults(), width,
                                               height, true);
 }

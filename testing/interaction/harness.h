@@ -9,6 +9,7 @@
 #include <string>
 
 #include "human/body.h"
+#include "human/shapes.h"
 #include "human/widgets/modeller_window.h"
 
 namespace human::testing {
@@ -16,10 +17,14 @@ namespace human::testing {
 /// Starts a private Xvfb when DISPLAY is unset; stops it at exit.
 void ensureXServer();
 
-/// The bundled default figure.
+/// The bundled default figure as `human edit` opens it: its joints shaped by their standard
+/// shapes at the posture in the file.
 human::Body defaultFigure();
+/// The default figure's standard shapes.
+std::vector<human::JointShapes> defaultJointShapes();
 
-/// A modeller window on `body`, offscreen, with its slots in `slotDirectory`.
+/// A modeller window on `body`, offscreen, with its slots in `slotDirectory`; MOVE JOINT shapes
+/// the joints with the default figure's standard shapes, as `human edit` does.
 std::unique_ptr<human::widgets::ModellerWindow> openModeller(const human::Body& body, int width,
                                                              int height,
                                                              const std::string& slotDirectory);

@@ -130,6 +130,35 @@ TEST_F(Replay, MoveJointTurnsTheSegmentAndEverythingBelowIt) {
   expectUnchanged();
 }
 
+TEST_F(Replay, MoveJointShapesTheKneeWithItsStandardShapes) {
+  // Thesis 4.3.3: as the knee bends, SHAPE(orientation) gives the rings of thigh and shank.
+  const int thigh = seg("right_thigh"), shank = seg("right_shank");
+  const human::Body straight = body();
+  ht::Places at(m());
+  ht::EventScript e = script();
+  const Eigen::Vector2i p = at.findSegment(View::Side, "right_shank");
+  e.move(p.x(), p.y());
+  e.press(Button::Left);
+  e.timer();
+  ASSERT_EQ(m().mode(), Mode::MoveJoint);
+  e.glide(p.x(), p.y() + 160, 16);  // rx +80 degrees: the knee at 100 (rx limits 0..160)
+  e.release(Button::Left);
+  EXPECT_NEAR(body().segment(shank).pose.x() / kDeg, 80, 1e-9);
+  human::Body expected = body();
+  human::applyJointShapes(expected, ht::defaultJointShapes());
+  for (int s : {thigh, shank}) {
+    EXPECT_TRUE(human::Editor::sameSegment(body().segment(s), expected.segment(s)))
+        << body().segment(s).name << " is shaped as SHAPE says";
+    EXPECT_FALSE(human::Editor::sameSegment(body().segment(s), straight.segment(s)))
+        << body().segment(s).name << " changed shape with the knee";
+  }
+  EXPECT_TRUE(human::Editor::sameSegment(body().segment(seg("left_shank")),
+                                         straight.segment(seg("left_shank"))))
+      << "the left knee did not move";
+  m().editor().undo();
+  expectUnchanged();
+}
+
 TEST_F(Replay, MoveJointHoldsTheJointLimits) {
   play("move_joint_limit");
   // Up 60 pixels would be rx +30 degrees; the limit (-150..0) holds it at 0, so the way back

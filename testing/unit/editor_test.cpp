@@ -92,12 +92,13 @@ TEST(Editor, CancelPutsTheBodyBackAndRecordsNothing) {
 
 TEST(Editor, JointLimitsHoldAndAreReported) {
   Editor e(figure());
-  const int knee = e.body().find("right_shank");  // rx in [-160, 0]
-  ClampReport r = e.rotateJoint(knee, Vector3d(0.5, 0, 0));
+  const int knee = e.body().find("right_shank");  // rx in [0, 160]
+  ClampReport r = e.rotateJoint(knee, Vector3d(-0.5, 0, 0));
   EXPECT_TRUE(r.clamped());
   EXPECT_EQ(e.body().segment(knee).pose.x(), 0);
-  r = e.rotateJoint(knee, Vector3d(-4, 0, 0));
-  EXPECT_NEAR(e.body().segment(knee).pose.x(), -160 * kDeg, 1e-12);
+  r = e.rotateJoint(knee, Vector3d(4, 0, 0));
+  EXPECT_TRUE(r.clamped());
+  EXPECT_NEAR(e.body().segment(knee).pose.x(), 160 * kDeg, 1e-12);
   EXPECT_EQ(e.body().segment(knee).pose.y(), 0) << "ry is limited to [0, 0]";
 }
 
@@ -227,9 +228,9 @@ TEST(Editor, TheShapeHookRunsAfterEveryPostureChange) {
     body.segment(s).rings[1].tilt = body.segment(s).pose.x() / 2;  // a stand-in for SHAPE
   });
   const int knee = e.body().find("right_shank");
-  e.rotateJoint(knee, Vector3d(-0.4, 0, 0));
+  e.rotateJoint(knee, Vector3d(0.4, 0, 0));
   ASSERT_EQ(calls, std::vector<int>{knee});
-  EXPECT_NEAR(e.body().segment(knee).rings[1].tilt, -0.2, 1e-15);
+  EXPECT_NEAR(e.body().segment(knee).rings[1].tilt, 0.2, 1e-15);
   e.undo();
   EXPECT_EQ(e.body().segment(knee).rings[1].tilt, 0) << "the hook's change is part of the step";
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "human/body.h"
+#include "human/shapes.h"
 
 namespace human {
 
@@ -124,5 +125,10 @@ class Editor {
   ShapeHook shapeHook_;
   std::string message_;
 };
+
+/// The shape hook for a model's standard shapes: after a segment turns, SHAPE(orientation) of
+/// every joint it is the child or the parent of, written into the joint's two segments. A
+/// joint whose standards no longer fit its segments (a ring inserted or deleted) is left as is.
+Editor::ShapeHook jointShapesHook(std::vector<JointShapes> joints);
 
 }  // namespace human
