@@ -236,6 +236,7 @@ int runEdit(const EditArgs& args) {
 
   hw::ModellerOptions options;
   options.modelPath = args.saveAs.empty() ? model : args.saveAs;
+  options.sourcePath = model;
   options.slotDirectory =
       args.slots.empty() ? xdgDir("XDG_DATA_HOME", ".local/share") + "/human/slots" : args.slots;
   options.menuDwellSeconds = args.dwell;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include "human/tessellate.h"
@@ -489,6 +490,20 @@ bool Editor::sameSegment(const Segment& a, const Segment& b) {
     if (!sameRing(a.rings[r], b.rings[r])) return false;
   }
   return true;
+}
+
+Body relocatedModel(const Body& body, const std::string& fromPath, const std::string& toPath) {
+  namespace fs = std::filesystem;
+  const fs::path from = fs::absolute(fs::path(fromPath)).parent_path();
+  const fs::path to = fs::absolute(fs::path(toPath)).parent_path();
+  Body out = body;
+  if (from.lexically_normal() == to.lexically_normal()) return out;
+  for (JointShapesRef& r : out.jointShapes) {
+    const fs::path file(r.file);
+    if (file.is_absolute()) continue;
+    r.file = (from / file).lexically_normal().lexically_relative(to).string();
+  }
+  return out;
 }
 
 Editor::ShapeHook jointShapesHook(std::vector<JointShapes> joints) {

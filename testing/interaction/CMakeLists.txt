@@ -28,3 +28,26 @@ gtest_discover_tests(human_modeller_tests DISCOVERY_TIMEOUT 60
 add_executable(human_edit_bench bench_edit.cpp)
 target_link_libraries(human_edit_bench PRIVATE human_interaction_harness)
 
+
+# human edit from the command line.
+set(expect ${PROJECT_SOURCE_DIR}/testing/regression/expect_exit.sh)
+add_test(NAME edit_without_display_says_so_and_exits_2
+  COMMAND bash ${expect} 2 "needs a display" --not "started Xvfb" --
+    env -u DISPLAY $<TARGET_FILE:human> --verbose edit ${HUMAN_DATA_DIR}/default.json)
+add_test(NAME edit_exit_without_play_exits_2
+  COMMAND bash ${expect} 2 "--exit needs --play" --
+    $<TARGET_FILE:human> edit --exit ${HUMAN_DATA_DIR}/default.json)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_keys.json "{\"bindings\": {\n  \"x\": \"no.such\"}}\n")
+add_test(NAME edit_bad_key_file_exits_2_naming_the_line
+  COMMAND bash ${expect} 2 "bad_keys.json:2: unknown command" --
+    $<TARGET_FILE:human> edit --keys ${CMAKE_CURRENT_BINARY_DIR}/bad_keys.json --help-keys)
+add_test(NAME edit_help_keys_lists_every_command
+  COMMAND bash ${expect} 0 "app.quit +ctrl\\+q" -- $<TARGET_FILE:human> edit --help-keys)
+add_test(NAME edit_replays_a_log_without_a_display_and_saves
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/edit_batch.sh $<TARGET_FILE:human>
+    ${CMAKE_CURRENT_SOURCE_DIR}/logs/move_joint.log ${CMAKE_CURRENT_BINARY_DIR}/edit_batch)
+set_tests_properties(edit_without_display_says_so_and_exits_2 edit_exit_without_play_exits_2
+  edit_bad_key_file_exits_2_naming_the_line edit_help_keys_lists_every_command
+  PROPERTIES TIMEOUT 60 LABELS "interaction;cli")
+set_tests_properties(edit_replays_a_log_without_a_display_and_saves
+  PROPERTIES TIMEOUT 120 LABELS "interaction;render")

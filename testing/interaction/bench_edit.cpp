@@ -1,6 +1,7 @@
 // human_edit_bench: frame times of the modeller at 1280x800 while a MOVE JOINT drag is
-// replayed, beside the frame time of the same window with an empty scene (the renderer's
-// floor, measured in the same run), and the latency of picking in each view.
+// replayed (with SHAPE at the joints, as human edit does), beside the frame time of the same
+// window with an empty scene (the renderer's floor, measured in the same run, one empty frame
+// between every two drag frames), and the latency of picking in each view.
 //   human_edit_bench [--frames N] [--size WxH] [--samples S] [--segment NAME]
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "human/editor.h"
 #include "scenarios.h"
 
 namespace {
@@ -107,6 +109,7 @@ int main(int argc, char** argv) {
   hw::ModellerOptions options;
   options.slotDirectory = "/nonexistent";
   options.samples = samples;
+  options.shapeHook = human::jointShapesHook(human::testing::defaultJointShapes());
   hw::ModellerWindow w(human::testing::defaultFigure(), options, hw::KeyBindings::defaults(), width,
                        height, false);
   hw::Modeller& m = w.modeller();
@@ -132,7 +135,7 @@ int main(int argc, char** argv) {
     row("empty scene: layout, labels, strips (floor)", stats(floor));
     row("whole figure, still (PICK)", stats(still));
   }
-  for (const char* segment : {"right_upper_arm", "right_thigh", "pelvis"}) {
+  for (const char* segment : {"right_upper_arm", "right_shank", "pelvis"}) {
     if (!only.empty() && only != segment) continue;
     double surface = 0;
     std::vector<double> floor;

@@ -343,3 +343,14 @@ TEST(Slots, BadFilesNameThePlace) {
   EXPECT_NE(message("[1, 2").find("slot.json:1:"), std::string::npos);
   EXPECT_EQ(slotPath("/d", SlotKind::Shape, 4), "/d/shape-4.json");
 }
+
+TEST(Editor, ASavedCopyElsewhereStillFindsItsStandardShapes) {
+  Body b;
+  b.jointShapes.push_back({"right_knee.shapes.json", "", "", false, ""});
+  b.jointShapes.push_back({"/abs/elbow.shapes.json", "", "", false, ""});
+  const Body moved = relocatedModel(b, "/data/models/figure.json", "/home/me/out/figure.json");
+  EXPECT_EQ(moved.jointShapes[0].file, "../../../data/models/right_knee.shapes.json");
+  EXPECT_EQ(moved.jointShapes[1].file, "/abs/elbow.shapes.json");
+  EXPECT_EQ(relocatedModel(b, "/d/a.json", "/d/b.json").jointShapes[0].file,
+            "right_knee.shapes.json");
+}

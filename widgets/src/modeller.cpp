@@ -881,7 +881,10 @@ bool Modeller::execute(const std::string& command, int x, int y) {
     } else {
       busy([&] {
         try {
-          human::saveBody(editor_.body(), options_.modelPath);
+          const std::string& from =
+              options_.sourcePath.empty() ? options_.modelPath : options_.sourcePath;
+          human::saveBody(human::relocatedModel(editor_.body(), from, options_.modelPath),
+                          options_.modelPath);
           savedRevision_ = editor_.revision();
           message_ = "saved " + options_.modelPath;
         } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 
 #include <vtkNew.h>
 
+#include "human/editor.h"
 #include "human/io.h"
 #include "human/widgets/png_output.h"
 #include "human/widgets/vtkHumanModellerStyle.h"
@@ -81,7 +82,9 @@ void runModeller(const human::Body& body, const ModellerOptions& modeller, const
   if (!options.exitAfterPlay && !w.modeller().quitRequested()) w.run();
   if (!options.screenshot.empty()) w.screenshot(options.screenshot);
   if (options.exitAfterPlay && !options.saveModel.empty()) {
-    human::saveBody(w.modeller().editor().body(), options.saveModel);
+    const std::string& from = modeller.sourcePath.empty() ? options.saveModel : modeller.sourcePath;
+    human::saveBody(human::relocatedModel(w.modeller().editor().body(), from, options.saveModel),
+                    options.saveModel);
   }
 }
 

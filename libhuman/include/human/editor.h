@@ -126,6 +126,10 @@ class Editor {
   std::string message_;
 };
 
+/// The body to save at `toPath` when it was read from `fromPath`: the standard-shape files it
+/// names (relative to the model file) are named relative to the new file's folder instead.
+Body relocatedModel(const Body& body, const std::string& fromPath, const std::string& toPath);
+
 /// The shape hook for a model's standard shapes: after a segment turns, SHAPE(orientation) of
 /// every joint it is the child or the parent of, written into the joint's two segments. A
 /// joint whose standards no longer fit its segments (a ring inserted or deleted) is left as is.

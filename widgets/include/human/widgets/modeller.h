@@ -27,7 +27,8 @@ namespace human::widgets {
 enum class Button { Left, Middle, Right };
 
 struct ModellerOptions {
-  std::string modelPath;          ///< where file.save writes ("" refuses to save)
+  std::string modelPath;   ///< where file.save writes ("" refuses to save)
+  std::string sourcePath;  ///< the file the model was read from (its references are relative to it)
   std::string slotDirectory;      ///< the numbered POSTURE I/O and SHAPE I/O files
   double menuDwellSeconds = 0.4;  ///< how long the button is held on an item to choose it
   int samples = 9;                ///< surface samples per patch edge
