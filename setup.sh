@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # One command from a bare Debian 12 machine: install what is missing, build (Release), then
-#   ./setup.sh        render the bundled default figure's four views and say where the PNG is
+#   ./setup.sh        render the bundled default figure's four views and say where the PNG is;
+#                     on a desktop (DISPLAY set, run from a terminal) then open the modeller
+#                     on it (HUMAN_NO_EDIT=1 skips that; without a display nothing waits)
 #   ./setup.sh test   run every test (ctest)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -32,6 +34,10 @@ case "${1:-run}" in
     "$build/bin/human" render data/default.json -o out/default_four.png --view four --size 1280x800
     "$build/bin/human" info data/default.json
     echo "setup: the default figure's four views are in $(pwd)/out/default_four.png"
+    if [ -n "${DISPLAY:-}" ] && [ -t 0 ] && [ -t 1 ] && [ -z "${HUMAN_NO_EDIT:-}" ]; then
+      echo "setup: opening the modeller (h: help, ctrl+s saves to out/edited.json, ctrl+q quits)"
+      "$build/bin/human" edit data/default.json --save-as out/edited.json
+    fi
     ;;
   *)
     echo "usage: ./setup.sh [test]" >&2
