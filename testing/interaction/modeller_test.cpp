@@ -16,6 +16,7 @@
 
 #include "human/basis.h"
 #include "human/grid.h"
+#include "human/io.h"
 #include "human/slots.h"
 #include "scenarios.h"
 
@@ -506,6 +507,34 @@ TEST_F(Replay, TheCursorIsAnHourglassWhileBusyAndABoxWhileAttached) {
   e.key("Escape");
   EXPECT_EQ(m().mode(), Mode::Pick);
   w_->window()->RemoveObserver(onRender);
+}
+
+TEST(Modeller, SavesAtomicallyAndAsksBeforeQuittingWithUnsavedChanges) {
+  const std::string dir = ht::scratchDirectory("Modeller.Saves");
+  hw::ModellerOptions options;
+  options.slotDirectory = dir + "/slots";
+  options.modelPath = dir + "/edited.json";
+  options.sourcePath = std::string(HUMAN_DATA_DIR) + "/default.json";
+  ht::ensureXServer();
+  hw::ModellerWindow w(ht::defaultFigure(), options, hw::KeyBindings::defaults(), ht::kWidth,
+                       ht::kHeight, true);
+  hw::Modeller& m = w.modeller();
+  m.setRenderEnabled(false);
+  const int forearm = m.editor().body().find("right_forearm");
+  m.editor().setPose(forearm, Eigen::Vector3d(-0.5, 0, 0));
+  EXPECT_TRUE(m.unsavedChanges());
+  m.execute("app.quit", 10, 10);
+  EXPECT_FALSE(m.quitRequested()) << "the first quit asks";
+  EXPECT_NE(m.message().find("unsaved"), std::string::npos) << m.message();
+  ht::EventScript e(w.interactor());
+  e.key("s", true);  // ctrl+s
+  EXPECT_FALSE(m.unsavedChanges());
+  const human::Body saved = human::loadBody(options.modelPath);
+  EXPECT_EQ(saved.segment(forearm).pose.x(), -0.5);
+  EXPECT_EQ(human::loadBodyJointShapes(saved, options.modelPath).size(), 4u)
+      << "the copy elsewhere still finds the knees' and elbows' standard shapes";
+  m.execute("app.quit", 10, 10);
+  EXPECT_TRUE(m.quitRequested()) << "nothing unsaved: quit at once";
 }
 
 // --- picking in each view ------------------------------------------------------------------
