@@ -22,8 +22,10 @@ target_link_libraries(human_record_logs PRIVATE human_interaction_harness)
 add_executable(human_modeller_tests modeller_test.cpp key_bindings_test.cpp)
 target_link_libraries(human_modeller_tests PRIVATE human_interaction_harness GTest::gtest_main)
 include(GoogleTest)
+# An empty DISPLAY: the tests start their own Xvfb even on a desktop, so that the images are
+# llvmpipe's everywhere, as the baselines are.
 gtest_discover_tests(human_modeller_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS "interaction" TIMEOUT 300)
+                     PROPERTIES LABELS "interaction" TIMEOUT 300 ENVIRONMENT "DISPLAY=")
 
 add_executable(human_edit_bench bench_edit.cpp)
 target_link_libraries(human_edit_bench PRIVATE human_interaction_harness)
