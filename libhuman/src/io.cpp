@@ -313,7 +313,7 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 }
 
 void saveBody(const Body& body, const std::string& path) {
-  writeFileAtomically(path, formatBody(body));
+  writeFileKeepingBackup(path, formatBody(body));
 }
 
 }  // namespace human

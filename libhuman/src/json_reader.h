@@ -19,12 +19,20 @@ using Type = Value::Type;
 class Reader {
  public:
   explicit Reader(const std::string& name) : name_(name) {}
+  const std::string& name() const { return name_; }
 
   [[noreturn]] void fail(const Value& v, const std::string& what) const {
     throw ParseError(place(v) + what);
   }
   std::string place(const Value& v) const {
     return name_ + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) + ": ";
+  }
+  std::string place(int line, int column) const {
+    return name_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  }
+  /// An error at the key of an object's member `member`.
+  [[noreturn]] void failAtKey(const Value& obj, size_t member, const std::string& what) const {
+    throw ParseError(place(obj.keyPlaces[member].first, obj.keyPlaces[member].second) + what);
   }
 
   void expectType(const Value& v, Type t, const std::string& what) const {
@@ -71,6 +79,26 @@ class Reader {
     const Value* v = obj.find(key);
     return v ? vec3(*v, what + " \"" + key + "\"") : Eigen::Vector3d::Zero();
   }
+  const std::string& string(const Value& v, const std::string& what) const {
+    expectType(v, Type::String, what);
+    return v.string;
+  }
+  bool boolean(const Value& v, const std::string& what) const {
+    expectType(v, Type::Bool, what);
+    return v.boolean;
+  }
+  /// Checks the "format" and "version" members of a document.
+  void header(const Value& doc, const char* format, int version, const std::string& what) const {
+    const Value& f = require(doc, "format", what);
+    if (f.type != Type::String || f.string != format) {
+      fail(f, std::string("\"format\" must be \"") + format + "\"");
+    }
+    const Value& v = require(doc, "version", what);
+    if (v.type != Type::Number || v.number != version) {
+      fail(v, "this program reads " + std::string(format) + " format version " +
+                  std::to_string(version));
+    }
+  }
 
  private:
   const std::string& name_;
@@ -108,6 +136,8 @@ inline Ring readRing(const Reader& rd, const Value& v, const std::string& what) 
 
 /// Reads a whole file into memory, refusing anything over 64 MiB; throws ParseError.
 std::string readFile(const std::string& path);
+/// The same with a limit of `maxBytes`; messages call the file `what` ("a BVH file").
+std::string readFile(const std::string& path, size_t maxBytes, const char* what);
 
 /// A ring as the model file writes it: {"tz": .., "tilt_deg": .., ..., "points": [[x, y], ...]}.
 std::string formatRing(const Ring& r);

@@ -25,9 +25,13 @@ Body parseBody(const std::string& text, const std::string& name,
 
 /// The model as JSON text (mirrored segments are written without rings).
 std::string formatBody(const Body& body);
-/// Writes the model atomically: a temporary file beside it, flushed, then renamed over it.
+/// Writes the model atomically: a temporary file beside it, flushed, then renamed over it; the
+/// file it replaces is kept as `path.bak`.
 void saveBody(const Body& body, const std::string& path);
 /// Writes any text atomically in the same way; throws std::runtime_error on failure.
 void writeFileAtomically(const std::string& path, const std::string& text);
+/// writeFileAtomically, keeping the file it replaces as `path.bak` (itself replaced atomically):
+/// at every moment both `path` and `path.bak` are whole files, old or new.
+void writeFileKeepingBackup(const std::string& path, const std::string& text);
 
 }  // namespace human
