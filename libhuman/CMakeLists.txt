@@ -1,10 +1,12 @@
 add_library(human_core
   src/analysis.cpp
+  src/backup.cpp
   src/basis.cpp
   src/body.cpp
   src/compare.cpp
   src/editor.cpp
   src/grid.cpp
+  src/bvh.cpp
   src/json.cpp
   src/io.cpp
   src/mesh.cpp
@@ -12,6 +14,9 @@ add_library(human_core
   src/shapes_io.cpp
   src/slots.cpp
   src/subdivision.cpp
+  src/posture.cpp
+  src/read_file.cpp
+  src/retarget.cpp
   src/tessellate.cpp
 )
 target_include_directories(human_core

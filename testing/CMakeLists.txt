@@ -9,6 +9,9 @@ add_executable(human_unit_tests
   unit/io_test.cpp
   unit/shapes_test.cpp
   unit/subdivision_test.cpp
+  unit/bvh_test.cpp
+  unit/posture_test.cpp
+  unit/retarget_test.cpp
   unit/tessellate_test.cpp
   unit/test_models.cpp
 )
