@@ -14,6 +14,7 @@ add_library(human_core
   src/shapes_io.cpp
   src/slots.cpp
   src/subdivision.cpp
+  src/mesh_export.cpp
   src/posture.cpp
   src/read_file.cpp
   src/retarget.cpp
