@@ -8,6 +8,8 @@ add_executable(human
   commands.cpp
   compare.cpp
   private_x_server.cpp
+  render_command.cpp
+  sequence.cpp
 )
 target_link_libraries(human PRIVATE human_widgets human_core CLI11::CLI11
                                     nlohmann_json::nlohmann_json)

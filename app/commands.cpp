@@ -54,9 +54,7 @@ human::Body load(const std::string& path, const std::vector<PoseOverride>& poses
   }
 }
 
-std::string baseName(const std::string& path) {
-  return std::filesystem::path(path).filename().string();
-}
+}  // namespace
 
 // 92160 -> "92,160"
 std::string grouped(long long v) {
@@ -67,6 +65,8 @@ std::string grouped(long long v) {
   }
   return v < 0 ? "-" + out : out;
 }
+
+namespace {
 
 struct Counts {
   int segments = 0, chains = 0, rings = 0, points = 0;
@@ -87,46 +87,6 @@ Counts count(const human::Body& body) {
 
 human::Body loadModel(const std::string& path, const std::vector<PoseOverride>& poses) {
   return load(path, poses);
-}
-
-int runRender(const RenderArgs& args) {
-  const human::Body body = load(args.model);
-  human::Surfacer surfacer(*human::parseSmoothing(args.smoothing), args.samples);
-  const human::Mesh& mesh = surfacer.build(body);
-
-  human::widgets::RenderOptions options;
-  options.width = args.width;
-  options.height = args.height;
-  options.skeleton = args.skeleton;
-  options.timedFrames = args.timeFrames;
-  options.four = args.view == "four";
-  if (!options.four) options.view = *human::widgets::parseView(args.view);
-  // No paths, dates or versions here: the same model must give the same image anywhere.
-  std::ostringstream info;
-  info << "MODEL  " << (body.name.empty() ? "(unnamed)" : body.name) << "  ("
-       << baseName(args.model) << ")      SEGMENTS  " << body.size() << "      PATCHES  "
-       << grouped(surfacer.patches()) << "      TRIANGLES  "
-       << grouped(static_cast<long long>(mesh.triangles.size()));
-  if (surfacer.smoothing() != human::Smoothing::Cardinal) {
-    info << "      SMOOTHING  " << human::smoothingName(surfacer.smoothing());
-  }
-  options.info = info.str();
-
-  std::optional<PrivateXServer> xserver;
-  if (PrivateXServer::needed()) xserver.emplace(args.width, args.height, args.verbose);
-
-  const human::widgets::RenderTimes t =
-      human::widgets::renderToPng(body, mesh, options, args.output);
-  if (args.verbose || args.timeFrames > 0) {
-    std::fprintf(stderr, "human: scene %.1f ms, first frame %.1f ms, png %.1f ms",
-                 1e3 * t.sceneSeconds, 1e3 * t.renderSeconds, 1e3 * t.writeSeconds);
-    if (args.timeFrames > 0) {
-      std::fprintf(stderr, ", mean of %d more frames %.1f ms", args.timeFrames,
-                   1e3 * t.frameSeconds);
-    }
-    std::fprintf(stderr, "\n");
-  }
-  return kOk;
 }
 
 int runInfo(const InfoArgs& args) {

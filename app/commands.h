@@ -7,15 +7,26 @@
 
 #include "human/body.h"
 
+#include "sequence.h"
+
 namespace human::app {
 
+/// 92160 -> "92,160".
+std::string grouped(long long v);
+
 /// Exit codes of every subcommand.
-enum Exit { kOk = 0, kBadInput = 2, kInternal = 3 };
+enum Exit { kOk = 0, kDifferent = 1, kBadInput = 2, kInternal = 3 };
 
 struct RenderArgs {
-  std::string model;
+  PostureArgs postures;  ///< the model; --posture, or --bvh with --frames, --bvh-map, --fit
   std::string smoothing = "cardinal";  ///< cardinal, subdivision, subdivision-interpolating
-  std::string output;
+  std::string output;            ///< may hold {frame}
+  std::string draw = "surface";  ///< surface, grid or both
+  std::string background;        ///< empty: the thesis's light green
+  std::string reference;         ///< a baseline PNG to compare with (may hold {frame})
+  double threshold = 0.15;
+  std::string diff;  ///< where the difference image goes; default OUTPUT.diff.png
+  bool quiet = false;
   std::string view = "four";  ///< front, side, top, perspective (or global), four
   int width = 1280, height = 800;
   int samples = 9;  ///< tessellation samples per patch edge
@@ -72,5 +83,24 @@ struct EditArgs {
 };
 /// `human edit`: the interactive modeller (thesis chapter 3).
 int runEdit(const EditArgs& args);
+
+struct ExportArgs {
+  PostureArgs postures;
+  std::string smoothing = "cardinal";
+  std::string output;  ///< .obj, .stl, .ply, .vtp or .glb; may hold {frame}
+  int samples = 9;
+  bool quiet = false;
+};
+int runExport(const ExportArgs& args);
+
+struct BvhArgs {
+  std::string bvh, model, map;
+  int frame = 0;
+  std::string postureOut, fitOut, mapOut;
+  bool fit = false;
+};
+/// Summarises a BVH and its mapping onto a model; writes a frame's posture, the fitted model
+/// or the map in use when asked.
+int runBvh(const BvhArgs& args);
 
 }  // namespace human::app

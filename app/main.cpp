@@ -11,6 +11,7 @@
 #include "human/io.h"
 #include "human/widgets/png_output.h"
 #include "human/widgets/version.h"
+#include "options.h"
 #include "private_x_server.h"
 
 namespace {
@@ -74,10 +75,18 @@ int run(int argc, char** argv) {
 
   human::app::RenderArgs render;
   std::string size = "1280x800";
-  CLI::App* renderCmd =
-      app.add_subcommand("render", "Render the shaded surface and the skeleton offscreen to a PNG");
-  renderCmd->add_option("model", render.model, "Model file (JSON)")->required();
-  renderCmd->add_option("-o,--output", render.output, "PNG file to write")->required();
+  CLI::App* renderCmd = app.add_subcommand(
+      "render",
+      "Render the shaded surface and the skeleton offscreen to a PNG: the model's own posture, "
+      "a posture file's, or each frame of a BVH range (-o frame-{frame}.png). Exit codes: 0 ok, "
+      "1 an image differs from its --reference, 2 bad input, 3 internal error");
+  renderCmd->add_option("model", render.postures.model, "Model file (JSON)")->required();
+  renderCmd
+      ->add_option("-o,--output", render.output,
+                   "PNG file to write; {frame} or {frame:04} "
+                   "stand for the BVH frame number")
+      ->required();
+  human::app::addPostureOptions(renderCmd, render.postures);
   renderCmd
       ->add_option("--view", render.view,
                    "front, side, top, perspective or four (the thesis layout)")
@@ -100,10 +109,67 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   bool noSkeleton = false;
   renderCmd->add_flag("--no-skeleton", noSkeleton, "Draw the surface only");
+  auto* drawSurface = renderCmd->add_flag_function(
+      "--surface", [&render](int64_t) { render.draw = "surface"; },
+      "Draw the shaded surface (the default)");
+  auto* drawGrid = renderCmd->add_flag_function(
+      "--grid", [&render](int64_t) { render.draw = "grid"; },
+      "Draw the grid of ring and meridian curves instead (front blue, back red)");
+  auto* drawBoth = renderCmd->add_flag_function(
+      "--both", [&render](int64_t) { render.draw = "both"; }, "Draw the surface and the grid");
+  drawSurface->excludes(drawGrid)->excludes(drawBoth);
+  drawGrid->excludes(drawBoth);
+  renderCmd->add_option("--background", render.background,
+                        "Plain background colour: #rrggbb, r,g,b, white, black, grey or green");
+  renderCmd->add_option("--reference", render.reference,
+                        "Baseline PNG to compare with ({frame} allowed); exit 1 above the "
+                        "threshold, writing a difference image");
+  renderCmd
+      ->add_option("--threshold", render.threshold,
+                   "Largest accepted error of --reference (vtkImageDifference's "
+                   "thresholded error, summed over the pixels)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  renderCmd->add_option("--diff", render.diff,
+                        "Where the difference image goes (default: OUTPUT.diff.png)");
+  renderCmd->add_flag("-q,--quiet", render.quiet, "No progress bar or notes on stderr");
   renderCmd
       ->add_option("--time-frames", render.timeFrames,
                    "Render this many more frames and print the mean frame time")
       ->check(CLI::Range(0, 1000));
+
+  human::app::ExportArgs exportArgs;
+  CLI::App* exportCmd = app.add_subcommand(
+      "export",
+      "Write the surface as a mesh with normals and per-segment groups: .obj, .stl (binary), "
+      ".ply, .vtp or .glb (needs no display)");
+  exportCmd->add_option("model", exportArgs.postures.model, "Model file (JSON)")->required();
+  exportCmd
+      ->add_option("-o,--output", exportArgs.output,
+                   "Mesh file; {frame} or {frame:04} stand for the BVH frame number")
+      ->required();
+  human::app::addPostureOptions(exportCmd, exportArgs.postures);
+  exportCmd->add_option("--samples", exportArgs.samples, "Samples per patch edge")
+      ->check(CLI::Range(2, 64))
+      ->capture_default_str();
+  exportCmd->add_flag("-q,--quiet", exportArgs.quiet, "No progress or notes on stderr");
+
+  human::app::BvhArgs bvhArgs;
+  CLI::App* bvhCmd = app.add_subcommand(
+      "bvh",
+      "Show how a BVH file maps onto a model; write a frame's posture, the model fitted "
+      "to the BVH skeleton, or the map (needs no display)");
+  bvhCmd->add_option("bvh", bvhArgs.bvh, "BVH motion capture file")->required();
+  bvhCmd->add_option("model", bvhArgs.model, "Model file (JSON)")->required();
+  bvhCmd->add_option("--bvh-map", bvhArgs.map,
+                     "Mapping file (docs/formats/bvh-map.md); default: the built-in map that "
+                     "fits the joint names (CMU, Mixamo, or the figure's own)");
+  bvhCmd->add_option("--frame", bvhArgs.frame, "Frame for --posture-out (0-based)")
+      ->capture_default_str();
+  bvhCmd->add_option("--posture-out", bvhArgs.postureOut, "Write that frame's posture file");
+  bvhCmd->add_option("--fit-out", bvhArgs.fitOut,
+                     "Write the model with its segment lengths fitted to the BVH skeleton");
+  bvhCmd->add_option("--map-out", bvhArgs.mapOut, "Write the map in use as a mapping file");
 
   human::app::InfoArgs info;
   CLI::App* infoCmd = app.add_subcommand(
@@ -211,6 +277,11 @@ int run(int argc, char** argv) {
   if (*editCmd) {
     edit.verbose = verbose;
     return human::app::runEdit(edit);
+  }
+  if (*exportCmd) return human::app::runExport(exportArgs);
+  if (*bvhCmd) {
+    bvhArgs.fit = !bvhArgs.fitOut.empty();
+    return human::app::runBvh(bvhArgs);
   }
   return human::app::runInfo(info);
 }

@@ -9,6 +9,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   ImagingCore
   InteractionStyle
   RenderingAnnotation
+  IOXML
   RenderingCore
   RenderingFreeType
   RenderingOpenGL2
@@ -21,6 +22,10 @@ add_library(human_widgets
   src/modeller_scene.cpp
   src/modeller_window.cpp
   src/modes.cpp
+  src/frame_renderer.cpp
+  src/grid.cpp
+  src/image_compare.cpp
+  src/mesh_writer.cpp
   src/png_output.cpp
   src/polydata.cpp
   src/popup_menu.cpp

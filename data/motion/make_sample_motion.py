@@ -116,6 +116,9 @@ def walk(frames=120, fps=30):
     for f in range(frames):
         ph = 2 * math.pi * f / 40.0  # a stride every 40 frames
         rot = {n: [0.0, 0.0, 0.0] for n in names}  # Z, Y, X in degrees
+        # The skeleton's rest legs slant outwards by 20 degrees, as CMU's do; turn them upright.
+        rot["LeftUpLeg"][0] = -20
+        rot["RightUpLeg"][0] = 20
         # Legs swing about X: a negative X rotation moves a hanging leg forward (+Z).
         rot["LeftUpLeg"][2] = -25 * math.sin(ph)
         rot["RightUpLeg"][2] = 25 * math.sin(ph)

@@ -1,0 +1,219 @@
+#include "sequence.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "human/io.h"
+#include "human/posture.h"
+
+namespace human::app {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+bool parseInt(const std::string& s, long& out) {
+  if (s.empty() || s.size() > 12) return false;
+  size_t i = s[0] == '-' ? 1 : 0;
+  if (i == s.size()) return false;
+  for (size_t k = i; k < s.size(); ++k) {
+    if (s[k] < '0' || s[k] > '9') return false;
+  }
+  out = std::strtol(s.c_str(), nullptr, 10);
+  return true;
+}
+
+// A ModelError from the loader gets the file name in front.
+Body load(const std::string& path) {
+  try {
+    return human::loadBody(path);
+  } catch (const human::ModelError& e) {
+    const std::string what = e.what();
+    if (what.rfind(path, 0) == 0) throw;
+    throw human::ModelError(path + ": " + what);
+  }
+}
+
+std::string baseName(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+std::vector<int> parseFrames(const std::string& text, int count) {
+  const std::string what = "--frames " + text + ": ";
+  if (count <= 0) throw ParseError(what + "the BVH has no frames");
+  std::vector<std::string> parts;
+  size_t start = 0;
+  for (size_t i = 0; i <= text.size(); ++i) {
+    if (i == text.size() || text[i] == ':') {
+      parts.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
+  }
+  long a = 0, b = count - 1, step = 1;
+  if (text.empty()) {
+    parts.clear();
+  } else if (parts.size() > 3 || !parseInt(parts[0], a) ||
+             (parts.size() >= 2 && !parts[1].empty() && !parseInt(parts[1], b)) ||
+             (parts.size() == 3 && !parseInt(parts[2], step))) {
+    throw ParseError(what + "expected FIRST, FIRST:LAST or FIRST:LAST:STEP (whole numbers)");
+  }
+  if (parts.size() == 1) b = a;
+  if (step < 1) throw ParseError(what + "the step must be at least 1");
+  if (a < 0 || b >= count || a > b) {
+    throw ParseError(what + "the BVH has frames 0 to " + std::to_string(count - 1) +
+                     "; FIRST must not be after LAST");
+  }
+  std::vector<int> frames;
+  for (long f = a; f <= b; f += step) frames.push_back(static_cast<int>(f));
+  return frames;
+}
+
+bool hasFrameField(const std::string& pattern) {
+  return pattern.find("{frame}") != std::string::npos ||
+         pattern.find("{frame:0") != std::string::npos;
+}
+
+std::string expandFrame(const std::string& pattern, int frame) {
+  std::string out;
+  for (size_t i = 0; i < pattern.size();) {
+    if (pattern.compare(i, 7, "{frame}") == 0) {
+      out += std::to_string(frame);
+      i += 7;
+      continue;
+    }
+    if (pattern.compare(i, 8, "{frame:0") == 0) {
+      const size_t close = pattern.find('}', i);
+      long width = 0;
+      if (close != std::string::npos && parseInt(pattern.substr(i + 8, close - i - 8), width) &&
+          width >= 1 && width <= 12) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%0*d", static_cast<int>(width), frame);
+        out += buf;
+        i = close + 1;
+        continue;
+      }
+    }
+    out += pattern[i++];
+  }
+  return out;
+}
+
+Sequence::Sequence(const PostureArgs& args) {
+  model_ = std::make_unique<Body>(load(args.model));
+  if (!args.posture.empty() && !args.bvh.empty()) {
+    throw ParseError("--posture and --bvh: give one or the other");
+  }
+  if (args.bvh.empty() && (!args.frames.empty() || !args.bvhMap.empty() || args.fit)) {
+    throw ParseError("--frames, --bvh-map and --fit need --bvh");
+  }
+  current_ = *model_;
+  if (!args.posture.empty()) {
+    const Posture p = loadPosture(args.posture);
+    applyPosture(current_, p, &notes_);
+    source_ = baseName(args.posture);
+    frames_ = {-1};
+    return;
+  }
+  if (args.bvh.empty()) {
+    frames_ = {-1};
+    return;
+  }
+  bvh_ = std::make_unique<Bvh>(loadBvh(args.bvh));
+  const BvhMap map = args.bvhMap.empty() ? defaultBvhMap(*bvh_, *model_) : loadBvhMap(args.bvhMap);
+  if (args.bvhMap.empty()) notes_.push_back("BVH joints mapped by the " + map.source);
+  retarget_ = std::make_unique<BvhRetarget>(*model_, *bvh_, map);
+  if (args.fit) {
+    model_ = std::make_unique<Body>(retarget_->fittedBody());
+    retarget_ = std::make_unique<BvhRetarget>(*model_, *bvh_, map);
+  }
+  frames_ = parseFrames(args.frames, bvh_->frames);
+  source_ = baseName(args.bvh);
+  current_ = *model_;
+}
+
+Sequence::~Sequence() = default;
+
+const Body& Sequence::pose(size_t k) {
+  last_ = frames_.at(k);
+  if (!retarget_) return current_;
+  const Posture p = retarget_->posture(last_);
+  applyPosture(current_, p);
+  // Measured motion is shown as measured; say once if it goes beyond the model's limits.
+  if (k == 0 || k + 1 == frames_.size()) {
+    int beyond = 0;
+    double worst = 0;
+    std::string where;
+    for (const Segment& s : current_.segments()) {
+      for (int a = 0; a < 3; ++a) {
+        if (!s.limits[a]) continue;
+        const double over =
+            std::max(s.limits[a]->first - s.pose[a], s.pose[a] - s.limits[a]->second);
+        if (over > 1e-9) {
+          ++beyond;
+          if (over > worst) {
+            worst = over;
+            where = s.name;
+          }
+        }
+      }
+    }
+    if (beyond > 0) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "frame %d: %d joint angles lie beyond the model's limits (most: '%s', by "
+                    "%.1f degrees); shown as the BVH has them",
+                    last_, beyond, where.c_str(), worst / kDeg);
+      notes_.push_back(buf);
+    }
+  }
+  return current_;
+}
+
+std::string Sequence::describe() const {
+  if (source_.empty()) return "";
+  if (last_ < 0) return source_;
+  return source_ + " frame " + std::to_string(last_);
+}
+
+Progress::Progress(int total, bool quiet, const char* what)
+    : total_(total), quiet_(quiet), tty_(::isatty(2) == 1), what_(what) {
+  start_ = lastLine_ = Clock::now();
+}
+
+void Progress::step() {
+  ++done_;
+  if (quiet_ || total_ <= 1) return;
+  const auto now = Clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double fps = elapsed > 0 ? done_ / elapsed : 0;
+  const double left = fps > 0 ? (total_ - done_) / fps : 0;
+  const int minutes = static_cast<int>(left) / 60, seconds = static_cast<int>(left) % 60;
+  if (tty_) {
+    constexpr int kWidth = 30;
+    const int filled = kWidth * done_ / total_;
+    std::fprintf(stderr, "\rhuman: [%.*s%*s] %d/%d %s  %.1f fps  %d:%02d left ", filled,
+                 "##############################", kWidth - filled, "", done_, total_, what_, fps,
+                 minutes, seconds);
+    if (done_ == total_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+    return;
+  }
+  if (done_ < total_ && std::chrono::duration<double>(now - lastLine_).count() < 1) return;
+  lastLine_ = now;
+  std::fprintf(stderr, "human: %d/%d %s, %.1f fps, %d:%02d left\n", done_, total_, what_, fps,
+               minutes, seconds);
+}
+
+void Progress::finish() {
+  if (quiet_) return;
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  std::fprintf(stderr, "human: %d %s in %.2f s (%.1f frames a second)\n", done_, what_, elapsed,
+               elapsed > 0 ? done_ / elapsed : 0.0);
+}
+
+}  // namespace human::app

@@ -1,0 +1,188 @@
+#include "human/widgets/frame_renderer.h"
+
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderWindow.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "human/widgets/grid.h"
+#include "human/widgets/png_output.h"
+#include "human/widgets/polydata.h"
+#include "human/widgets/skeleton.h"
+#include "human/widgets/surface.h"
+#include "human/widgets/view_layout.h"
+
+namespace human::widgets {
+
+struct FrameRenderer::Impl {
+  FrameOptions options;
+  vtkNew<vtkRenderWindow> window;
+  std::unique_ptr<ViewLayout> layout;
+  vtkSmartPointer<vtkPolyData> surface, skeleton, grid;
+  vtkSmartPointer<vtkActor> surfaceActor, skeletonActor, gridActor;
+  size_t vertices = 0, triangles = 0;
+  bool built = false, fitted = false;
+
+  void build(const human::Body& body, const human::Mesh& mesh) {
+    surface = toPolyData(mesh);
+    vertices = mesh.positions.size();
+    triangles = mesh.triangles.size();
+    const bool drawSurface = options.draw != Draw::Grid;
+    const bool drawGrid = options.draw != Draw::Surface;
+    surfaceActor = makeSurfaceActor(surface);
+    if (drawSurface) layout->addProp(surfaceActor);
+    if (drawGrid) {
+      grid = gridPolyData(mesh, surface);
+      gridActor = makeGridActor(grid);
+      // The curves lie on the surface: push the surface's polygons back a little in depth so
+      // that the curves in front win and those behind stay hidden.
+      layout->addProp(gridActor);
+      if (drawSurface) {
+        surfaceActor->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
+        surfaceActor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(2, 2);
+      }
+    }
+    skeletonActor = makeSkeletonActor(body);
+    skeleton = vtkPolyData::SafeDownCast(skeletonActor->GetMapper()->GetInputDataObject(0, 0));
+    if (options.render.skeleton) layout->addOverlayProp(skeletonActor);
+    built = true;
+  }
+
+  void update(const human::Body& body, const human::Mesh& mesh) {
+    if (mesh.positions.size() != vertices || mesh.triangles.size() != triangles) {
+      surface->ShallowCopy(toPolyData(mesh));
+      vertices = mesh.positions.size();
+      triangles = mesh.triangles.size();
+      if (grid) grid->ShallowCopy(gridPolyData(mesh, surface));
+    } else {
+      vtkPoints* points = surface->GetPoints();
+      vtkDataArray* normals = surface->GetPointData()->GetNormals();
+      for (vtkIdType i = 0; i < static_cast<vtkIdType>(vertices); ++i) {
+        points->SetPoint(i, mesh.positions[i].data());
+        normals->SetTuple3(i, mesh.normals[i].x(), mesh.normals[i].y(), mesh.normals[i].z());
+      }
+      points->Modified();
+      normals->Modified();
+      surface->Modified();
+      if (grid) {
+        updateGridColours(grid, surface);
+        grid->Modified();
+      }
+    }
+    if (skeleton) skeleton->ShallowCopy(skeletonPolyData(body));
+  }
+};
+
+FrameRenderer::FrameRenderer(const FrameOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.options = options;
+  const RenderOptions& r = options.render;
+  d.window->SetOffScreenRendering(1);
+  d.window->SetMultiSamples(0);  // the same pixels on every run and every Mesa build
+  d.window->SetSize(r.width, r.height);
+  d.layout = std::make_unique<ViewLayout>(d.window);
+  if (r.four) {
+    d.layout->layout(4);
+    d.layout->setInfoText(r.info);
+    d.layout->setHelpText(r.help.empty() ? ViewLayout::defaultHelpText() : r.help);
+  } else {
+    d.layout->setStripsVisible(false);
+    d.layout->setLabelsVisible(false);
+    d.layout->layout(1, {r.view});
+  }
+  if (options.background) {
+    const auto& c = *options.background;
+    for (View v : {View::Front, View::Side, View::Top, View::Global}) {
+      d.layout->renderer(v)->GradientBackgroundOff();
+      d.layout->renderer(v)->SetBackground(c[0], c[1], c[2]);
+    }
+  }
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+void FrameRenderer::fitCameras(const double bounds[6]) {
+  impl_->layout->fitCameras(bounds);
+  impl_->fitted = true;
+}
+
+void FrameRenderer::setInfoText(const std::string& text) { impl_->layout->setInfoText(text); }
+
+void FrameRenderer::show(const human::Body& body, const human::Mesh& mesh) {
+  Impl& d = *impl_;
+  if (!d.built) {
+    d.build(body, mesh);
+  } else {
+    d.update(body, mesh);
+  }
+  if (!d.fitted) {
+    double bounds[6] = {-0.5, 0.5, -0.5, 0.5, 0, 1};
+    if (d.surface->GetNumberOfPoints() > 0) {
+      d.surface->GetBounds(bounds);
+    } else if (body.size() > 0) {
+      const double* b = d.skeletonActor->GetBounds();
+      std::copy(b, b + 6, bounds);
+    }
+    fitCameras(bounds);
+  }
+}
+
+double FrameRenderer::renderFrames(int frames) {
+  const auto t = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i) {
+    impl_->window->Render();
+    impl_->window->WaitForCompletion();
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  return frames > 0 ? s / frames : 0;
+}
+
+double FrameRenderer::write(const std::string& path) {
+  const auto t = std::chrono::steady_clock::now();
+  impl_->window->Render();
+  impl_->window->WaitForCompletion();
+  writePng(impl_->window, path);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::optional<std::array<double, 3>> parseColour(const std::string& text) {
+  std::string t;
+  for (char c : text) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (t == "white") return std::array<double, 3>{1, 1, 1};
+  if (t == "black") return std::array<double, 3>{0, 0, 0};
+  if (t == "grey" || t == "gray") return std::array<double, 3>{0.5, 0.5, 0.5};
+  if (t == "green") return std::array<double, 3>{0.80, 0.905, 0.795};
+  if (t.size() == 7 && t[0] == '#') {
+    std::array<double, 3> c;
+    for (int k = 0; k < 3; ++k) {
+      char* end = nullptr;
+      const std::string h = t.substr(1 + 2 * k, 2);
+      const long v = std::strtol(h.c_str(), &end, 16);
+      if (*end != '\0' || !std::isxdigit(static_cast<unsigned char>(h[0]))) return std::nullopt;
+      c[k] = v / 255.0;
+    }
+    return c;
+  }
+  double v[3];
+  char tail = 0;
+  if (std::sscanf(t.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) == 3) {
+    const bool bytes = v[0] > 1 || v[1] > 1 || v[2] > 1;
+    std::array<double, 3> c;
+    for (int k = 0; k < 3; ++k) {
+      const double x = bytes ? v[k] / 255 : v[k];
+      if (!(x >= 0 && x <= 1)) return std::nullopt;
+      c[k] = x;
+    }
+    return c;
+  }
+  return std::nullopt;
+}
+
+}  // namespace human::widgets
