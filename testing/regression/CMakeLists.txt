@@ -23,6 +23,16 @@ include(GoogleTest)
 gtest_discover_tests(human_widgets_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS "regression;widgets")
 
+# Mesh files read back with VTK's readers (no X server needed).
+find_package(VTK 9.1 REQUIRED COMPONENTS IOGeometry IOPLY IOXML)
+add_executable(human_export_tests export_test.cpp)
+target_link_libraries(human_export_tests PRIVATE human_widgets VTK::IOGeometry VTK::IOPLY
+                                                 VTK::IOXML GTest::gtest GTest::gtest_main)
+target_compile_definitions(human_export_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
+vtk_module_autoinit(TARGETS human_export_tests MODULES VTK::IOGeometry VTK::IOPLY VTK::IOXML)
+gtest_discover_tests(human_export_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "regression;export")
+
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 
@@ -135,3 +145,4 @@ set_tests_properties(compare_default_side_by_side render_subdivision_smoothing
 set_tests_properties(compare_default_json_has_every_surface compare_bad_file_exits_2_naming_it
   compare_bad_pose_exits_2 compare_pose_of_unknown_segment_exits_2 compare_knee_at_100_degrees
   render_bad_smoothing_exits_2 PROPERTIES TIMEOUT 60 LABELS "regression;cli")
+include(${CMAKE_CURRENT_SOURCE_DIR}/files.cmake)

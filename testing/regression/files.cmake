@@ -1,0 +1,55 @@
+# Tests of issue 5: postures, BVH, batch rendering, export, reference images (included from
+# CMakeLists.txt, which defines `here`, `out` and the targets).
+set(walk ${HUMAN_DATA_DIR}/motion/walk_cmu.bvh)
+set(model ${HUMAN_DATA_DIR}/default.json)
+
+add_test(NAME render_posture_file_four
+  COMMAND bash ${here}/render_compare.sh
+    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
+    ${model} ${out}/posture_stride.png ${here}/baselines/posture_stride.png
+    --posture ${HUMAN_DATA_DIR}/postures/stride.json --view four --size 960x600)
+
+add_test(NAME render_bvh_frame_surface_and_grid
+  COMMAND bash ${here}/render_compare.sh
+    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
+    ${model} ${out}/walk30_both.png ${here}/baselines/walk30_both.png
+    --bvh ${walk} --frames 30 --both --view perspective --size 640x480 --quiet)
+
+add_test(NAME render_bvh_range_one_xvfb_progress_quiet
+  COMMAND bash ${here}/batch_render.sh $<TARGET_FILE:human> ${model} ${walk} ${out}/batch)
+
+add_test(NAME render_reference_match_differ_missing
+  COMMAND bash ${here}/reference_compare.sh $<TARGET_FILE:human> ${model} ${walk} ${out}/reference)
+
+add_test(NAME export_formats_and_bvh_range
+  COMMAND bash ${here}/export_cli.sh $<TARGET_FILE:human> ${model} ${walk} ${out}/export)
+
+add_test(NAME bvh_command_posture_fit_map
+  COMMAND bash ${here}/bvh_cli.sh $<TARGET_FILE:human> ${model} ${walk} ${out}/bvh)
+
+add_test(NAME render_frames_out_of_range_exits_2
+  COMMAND bash ${here}/expect_exit.sh 2 "--frames 0:500: the BVH has frames 0 to 119" --
+    $<TARGET_FILE:human> render ${model} --bvh ${walk} --frames 0:500 -o ${out}/never-{frame}.png)
+
+add_test(NAME render_posture_and_bvh_together_exits_2
+  COMMAND bash ${here}/expect_exit.sh 2 "excludes" --
+    $<TARGET_FILE:human> render ${model} --bvh ${walk} --posture ${HUMAN_DATA_DIR}/postures/stride.json
+    -o ${out}/never.png)
+
+add_test(NAME render_bad_background_exits_2
+  COMMAND bash ${here}/expect_exit.sh 2 "--background pink-ish" --
+    $<TARGET_FILE:human> render ${model} --background pink-ish -o ${out}/never.png)
+
+foreach(cmd render export info bvh)
+  add_test(NAME help_${cmd}
+    COMMAND bash ${here}/expect_exit.sh 0 "Usage:.*${cmd}" -- $<TARGET_FILE:human> ${cmd} --help)
+  set_tests_properties(help_${cmd} PROPERTIES TIMEOUT 30 LABELS "regression;cli")
+endforeach()
+
+set_tests_properties(render_posture_file_four render_bvh_frame_surface_and_grid
+  render_bvh_range_one_xvfb_progress_quiet render_reference_match_differ_missing
+  bvh_command_posture_fit_map
+  PROPERTIES TIMEOUT 180 LABELS "regression;render")
+set_tests_properties(export_formats_and_bvh_range render_frames_out_of_range_exits_2
+  render_posture_and_bvh_together_exits_2 render_bad_background_exits_2
+  PROPERTIES TIMEOUT 60 LABELS "regression;cli")
