@@ -53,3 +53,7 @@ set_tests_properties(render_posture_file_four render_bvh_frame_surface_and_grid
 set_tests_properties(export_formats_and_bvh_range render_frames_out_of_range_exits_2
   render_posture_and_bvh_together_exits_2 render_bad_background_exits_2
   PROPERTIES TIMEOUT 60 LABELS "regression;cli")
+
+# The plain-VTK floor that testing/bench/render_bench.sh sets beside `human render`.
+add_executable(human_render_floor ${here}/../bench/render_floor.cpp)
+target_link_libraries(human_render_floor PRIVATE human_widgets)

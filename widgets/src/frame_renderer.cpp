@@ -1,6 +1,8 @@
 #include "human/widgets/frame_renderer.h"
 
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -62,12 +64,19 @@ struct FrameRenderer::Impl {
       triangles = mesh.triangles.size();
       if (grid) grid->ShallowCopy(gridPolyData(mesh, surface));
     } else {
+      // toPolyData made double points and float normals: write them straight in.
       vtkPoints* points = surface->GetPoints();
-      vtkDataArray* normals = surface->GetPointData()->GetNormals();
-      for (vtkIdType i = 0; i < static_cast<vtkIdType>(vertices); ++i) {
-        points->SetPoint(i, mesh.positions[i].data());
-        normals->SetTuple3(i, mesh.normals[i].x(), mesh.normals[i].y(), mesh.normals[i].z());
+      auto* xyz = vtkDoubleArray::SafeDownCast(points->GetData());
+      auto* normals = vtkFloatArray::SafeDownCast(surface->GetPointData()->GetNormals());
+      double* p = xyz->GetPointer(0);
+      float* n = normals->GetPointer(0);
+      for (size_t i = 0; i < vertices; ++i) {
+        for (int k = 0; k < 3; ++k) {
+          p[3 * i + k] = mesh.positions[i][k];
+          n[3 * i + k] = static_cast<float>(mesh.normals[i][k]);
+        }
       }
+      xyz->Modified();
       points->Modified();
       normals->Modified();
       surface->Modified();
