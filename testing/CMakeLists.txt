@@ -21,10 +21,18 @@ target_compile_definitions(human_unit_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA
 include(GoogleTest)
 gtest_discover_tests(human_unit_tests DISCOVERY_TIMEOUT 60)
 
+# Saves a model again and again until killed (the kill test in regression/files.cmake).
+add_executable(human_save_stress unit/save_stress.cpp)
+target_link_libraries(human_save_stress PRIVATE human_core)
+
 add_executable(bench bench/bench_tessellate.cpp unit/test_models.cpp)
 target_include_directories(bench PRIVATE unit)
 target_link_libraries(bench PRIVATE human_core benchmark::benchmark)
 target_compile_definitions(bench PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
+
+if(HUMAN_WITH_VTK)
+  add_subdirectory(bad_input)
+endif()
 
 if(HUMAN_WITH_VTK AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
   add_subdirectory(regression)

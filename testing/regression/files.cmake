@@ -40,6 +40,12 @@ add_test(NAME render_bad_background_exits_2
   COMMAND bash ${here}/expect_exit.sh 2 "--background pink-ish" --
     $<TARGET_FILE:human> render ${model} --background pink-ish -o ${out}/never.png)
 
+add_test(NAME save_killed_midway_keeps_file_and_backup_whole
+  COMMAND bash ${here}/kill_writer.sh $<TARGET_FILE:human> $<TARGET_FILE:human_save_stress>
+    ${model} ${out}/kill_writer 40)
+set_tests_properties(save_killed_midway_keeps_file_and_backup_whole
+  PROPERTIES TIMEOUT 120 LABELS "regression;files")
+
 foreach(cmd render export info bvh)
   add_test(NAME help_${cmd}
     COMMAND bash ${here}/expect_exit.sh 0 "Usage:.*${cmd}" -- $<TARGET_FILE:human> ${cmd} --help)

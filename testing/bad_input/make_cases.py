@@ -1,0 +1,233 @@
+#!/usr/bin/env python3
+"""Writes the catalogue of broken input files and cases.txt, the list ctest runs.
+
+Each line of cases.txt is  FILE|KIND|MESSAGE  where KIND says which command reads the file
+(model: human info; posture: human export --posture; bvh: human bvh; map: human bvh --bvh-map;
+digitized: human info) and MESSAGE is the exact text "FILE:LINE:COLUMN: what is wrong" that
+the command must print, with exit code 2. names.txt lists the file names alone, for CMake. Run: python3 make_cases.py (writes beside
+itself).
+"""
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+cases = []
+
+RING = '{"tz": %s, "points": [[0.1, 0], [0, 0.1], [-0.1, 0], [0, -0.1]]}'
+POLE = '{"tz": %s, "sx": 0, "sy": 0, "points": [[0.1, 0], [0, 0.1], [-0.1, 0], [0, -0.1]]}'
+
+
+def model(segments=None, head=None):
+    """A valid two-segment model, one member a line, or the given segment lines."""
+    if segments is None:
+        segments = [
+            '    {"name": "thigh", "parent": null, "length": 0.4,',
+            '     "rings": [' + POLE % 0 + ',',
+            '               ' + RING % 0.2 + ']},',
+            '    {"name": "shank", "parent": "thigh", "length": 0.4,',
+            '     "rings": [' + RING % 0.2 + ',',
+            '               ' + POLE % 0.4 + ']}',
+        ]
+    head = head or ['  "format": "human-model",', '  "version": 1,']
+    return "\n".join(["{"] + head + ['  "segments": ['] + segments + ["  ]", "}"]) + "\n"
+
+
+def add(name, kind, text, line, col, message, binary=False):
+    path = os.path.join(HERE, name)
+    with open(path, "wb") as f:
+        f.write(text if binary else text.encode())
+    cases.append("%s|%s|%s:%d:%d: %s" % (name, kind, name, line, col, message))
+
+
+# ---- model files (JSON) -------------------------------------------------------------------
+add("model_empty.json", "model", "", 1, 1, "the file is empty; expected a JSON object")
+add("model_truncated.json", "model", model()[:120], 6, 7, "the file ends inside a string")
+add("model_binary_garbage.json", "model", bytes([0x7f, 0x45, 0x4c, 0x46, 2, 1, 1, 0]) * 8, 1, 1,
+    "expected a value, found byte 0x7f", binary=True)
+add("model_not_an_object.json", "model", "[1, 2, 3]\n", 1, 1,
+    "the model file must be an object, not an array")
+add("model_wrong_format.json", "model", model(head=['  "format": "human-posture",',
+                                                    '  "version": 1,']), 2, 13,
+    '"format" must be "human-model"')
+add("model_wrong_version.json", "model", model(head=['  "format": "human-model",',
+                                                   '  "version": 7,']), 3, 14,
+    "this program reads model format version 1")
+add("model_unknown_parent.json", "model", model().replace('"parent": "thigh"', '"parent": "femur"'),
+    8, 33, "segment 'shank': its parent 'femur' is not defined before it (parents come first; no cycles)")
+add("model_cycle.json", "model", model([
+    '    {"name": "a", "parent": null, "length": 1},',
+    '    {"name": "b", "parent": "c", "length": 1},',
+    '    {"name": "c", "parent": "b", "length": 1}']), 6, 29,
+    "segment 'b': its parent 'c' is not defined before it (parents come first; no cycles)")
+add("model_duplicate_segment.json", "model", model().replace('"name": "shank"', '"name": "thigh"'),
+    8, 14, "the segment name 'thigh' is used twice")
+add("model_two_roots.json", "model", model().replace('"parent": "thigh"', '"parent": null'), 8, 33,
+    "segment 'shank': only the first segment may be the root (parent null)")
+add("model_nan.json", "model", model().replace('"length": 0.4,\n     "rings": [{"tz": 0.2',
+                                               '"length": NaN,\n     "rings": [{"tz": 0.2'),
+    8, 52, "NaN and Infinity are not numbers a model may hold")
+add("model_infinity.json", "model", model().replace('"length": 0.4', '"length": Infinity', 1), 5, 49,
+    "NaN and Infinity are not numbers a model may hold")
+add("model_huge_number.json", "model", model().replace('"length": 0.4', '"length": 1e400', 1), 5, 49,
+    "the number 1e400 is too large")
+add("model_length_is_a_string.json", "model", model().replace('"length": 0.4', '"length": "0.4"', 1),
+    5, 49, "segment 'thigh' \"length\" must be a number, not a string")
+add("model_negative_length.json", "model", model().replace('"length": 0.4', '"length": -0.4', 1),
+    5, 49, "segment 'thigh' has a negative length")
+add("model_unknown_member.json", "model", model().replace('"length": 0.4', '"lenght": 0.4', 1),
+    5, 39, 'unknown member "lenght" in segment 0 (known: name, parent, length, rest_offset, '
+    'rest_rotation_deg, pose_deg, limits_deg, mirror_of, rings)')
+add("model_duplicate_member.json", "model",
+    model().replace('"length": 0.4,', '"length": 0.4, "length": 0.5,', 1), 5, 54,
+    'the member "length" appears twice')
+add("model_three_rings.json", "model", model([
+    '    {"name": "thigh", "parent": null, "length": 0.4,',
+    '     "rings": [' + POLE % 0 + ',',
+    '               ' + RING % 0.2 + ',',
+    '               ' + POLE % 0.4 + ']}']), 5, 5,
+    "segment 'thigh': its chain has 3 rings; a chain needs at least 4")
+add("model_three_points.json", "model",
+    model().replace('[[0.1, 0], [0, 0.1], [-0.1, 0], [0, -0.1]]}]},',
+                    '[[0.1, 0], [0, 0.1], [-0.1, 0]]}]},', 1), 7, 38,
+    "segment 'thigh' ring 1 has 3 points; a ring needs at least 4")
+add("model_mixed_point_counts.json", "model",
+    model().replace('[[0.1, 0], [0, 0.1], [-0.1, 0], [0, -0.1]]}]},',
+                    '[[0.1, 0], [0, 0.1], [-0.1, 0], [0, -0.1], [0.05, -0.05]]}]},', 1), 5, 5,
+    "segment 'thigh': ring 1 has 5 points but the other rings of its chain (from 'thigh') have 4")
+add("model_clockwise_ring.json", "model",
+    model().replace('{"tz": 0.2, "points": [[0.1, 0], [0, 0.1], [-0.1, 0], [0, -0.1]]}]},',
+                    '{"tz": 0.2, "points": [[0.1, 0], [0, -0.1], [-0.1, 0], [0, 0.1]]}]},', 1),
+    5, 5, "segment 'thigh': ring 1 runs clockwise; points must run counter-clockwise seen from +z")
+add("model_negative_scale.json", "model",
+    model().replace('{"tz": 0.2, "points"', '{"tz": 0.2, "sx": -1, "points"', 1), 7, 34,
+    "segment 'thigh' ring 1 \"sx\" must not be negative")
+add("model_point_not_a_pair.json", "model",
+    model().replace('[[0.1, 0], [0, 0.1], [-0.1, 0], [0, -0.1]]}]},',
+                    '[[0.1, 0], [0, 0.1, 0], [-0.1, 0], [0, -0.1]]}]},', 1), 7, 49,
+    "segment 'thigh' ring 1 point 1 must be [x, y]")
+add("model_huge_segment_count.json", "model",
+    '{"format": "human-model", "version": 1,\n "segments": [' + ", ".join(["{}"] * 1001) + "]}\n",
+    2, 14, "more than 1000 segments")
+add("model_deep_nesting.json", "model", "[" * 100 + "]" * 100 + "\n", 1, 66,
+    "nesting deeper than 64 levels")
+add("model_mirror_of_missing.json", "model",
+    model().replace('"parent": "thigh", "length": 0.4,\n     "rings": [' + RING % 0.2 + ',\n               ' + POLE % 0.4 + ']}',
+                    '"parent": "thigh", "length": 0.4, "mirror_of": "arm"}'), 8, 70,
+    "segment 'shank' mirrors 'arm', which is not in the model")
+add("model_limit_min_above_max.json", "model",
+    model().replace('"parent": "thigh", "length": 0.4,', '"parent": "thigh", "length": 0.4, "limits_deg": {"rx": [10, -10]},', 1),
+    8, 78, "segment 'shank' limit rx has min greater than max")
+
+# ---- posture files ------------------------------------------------------------------------
+P = '{\n  "format": "human-posture",\n  "version": 1,\n  "joints": {\n    "right_shank": [30, 0, 0],\n    "right_thigh": [-20, 0, 5]\n  }\n}\n'
+add("posture_empty.json", "posture", "", 1, 1, "the file is empty; expected a JSON object")
+add("posture_truncated.json", "posture", P[:80], 5, 20, "the file ends early; expected a value")
+add("posture_wrong_format.json", "posture", P.replace("human-posture", "human-model"), 2, 13,
+    '"format" must be "human-posture"')
+add("posture_unknown_segment.json", "posture", P.replace('"right_thigh"', '"right_femur"'), 6, 5,
+    "segment 'right_femur' is not in the model 'default figure'")
+add("posture_two_angles.json", "posture", P.replace("[30, 0, 0]", "[30, 0]"), 5, 20,
+    "the angles of 'right_shank' must have 3 numbers, not 2")
+add("posture_angle_is_a_string.json", "posture", P.replace("[30, 0, 0]", '[30, "0", 0]'), 5, 25,
+    "the angles of 'right_shank' must be a number, not a string")
+add("posture_nan.json", "posture", P.replace("[30, 0, 0]", "[NaN, 0, 0]"), 5, 21,
+    "NaN and Infinity are not numbers a model may hold")
+add("posture_unknown_member.json", "posture", P.replace('"joints"', '"joint"'), 4, 3,
+    'unknown member "joint" in the posture file (known: format, version, model, notes, '
+    'clamp_to_limits, root, joints)')
+add("posture_root_without_rotation.json", "posture",
+    P.replace('  "joints"', '  "root": {"position": [0, 0, 1]},\n  "joints"'), 4, 11,
+    '"root" needs the member "rotation_deg"')
+add("posture_clamp_not_boolean.json", "posture",
+    P.replace('  "joints"', '  "clamp_to_limits": "no",\n  "joints"'), 4, 22,
+    '"clamp_to_limits" must be a boolean, not a string')
+
+# ---- BVH files ----------------------------------------------------------------------------
+def bvh(channels="CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+        child="CHANNELS 3 Zrotation Xrotation Yrotation", frames=2,
+        values=("0 90 0 0 0 0 10 0 0", "0 91 0 0 5 0 12 0 0"), frame_time="0.033333",
+        end="OFFSET 0 -40 0"):
+    lines = ["HIERARCHY", "ROOT Hips", "{", "  OFFSET 0 0 0", "  " + channels,
+             "  JOINT LeftUpLeg", "  {", "    OFFSET 10 0 0", "    " + child, "    End Site",
+             "    {", "      " + end, "    }", "  }", "}", "MOTION", "Frames: %s" % frames,
+             "Frame Time: %s" % frame_time] + list(values)
+    return "\n".join(lines) + "\n"
+
+
+add("bvh_empty.bvh", "bvh", "", 1, 1, "the file is empty; expected HIERARCHY")
+add("bvh_binary_garbage.bvh", "bvh", bytes(range(0, 256)) * 4, 1, 1,
+    "expected 'HIERARCHY' at the start of a BVH file, found '\\x00\\x01\\x02\\x03\\x04\\x05\\x06\\x07\\x08'",
+    binary=True)
+add("bvh_missing_channels.bvh", "bvh", bvh(child="CHANNELS 3 Zrotation Xrotation"), 10, 5,
+    "CHANNELS 3 of 'LeftUpLeg' lists 2 channel names, then 'End' (names are Xposition ... Zrotation)")
+add("bvh_extra_channels.bvh", "bvh", bvh(child="CHANNELS 2 Zrotation Xrotation Yrotation"), 9, 36,
+    "more channel names than the CHANNELS count of 'LeftUpLeg' says")
+add("bvh_unknown_channel.bvh", "bvh", bvh(child="CHANNELS 3 Zrotation Wrotation Yrotation"), 9, 26,
+    "CHANNELS 3 of 'LeftUpLeg' lists 1 channel names, then 'Wrotation' (names are Xposition ... Zrotation)")
+add("bvh_repeated_channel.bvh", "bvh", bvh(child="CHANNELS 3 Zrotation Xrotation Zrotation"), 9, 36,
+    "the channel Zrotation is listed twice")
+add("bvh_seven_channels.bvh", "bvh", bvh(child="CHANNELS 7 Zrotation Xrotation Yrotation"), 9, 14,
+    "a joint has 0 to 6 channels, not '7'")
+add("bvh_fewer_frames.bvh", "bvh", bvh(frames=3), 21, 1,
+    'the file ends after 2 of the 3 frames that "Frames:" announces')
+add("bvh_more_frames.bvh", "bvh", bvh(frames=1), 20, 1,
+    'more frames than the 1 that "Frames:" announces')
+add("bvh_short_frame.bvh", "bvh", bvh(values=("0 90 0 0 0 0 10 0 0", "0 91 0 0 5 0 12 0")), 20, 1,
+    "frame 1 has 8 values; the hierarchy has 9 channels")
+add("bvh_long_frame.bvh", "bvh", bvh(values=("0 90 0 0 0 0 10 0 0 4", "0 91 0 0 5 0 12 0 0")), 19, 1,
+    "frame 0 has 10 values; the hierarchy has 9 channels")
+add("bvh_nan_value.bvh", "bvh", bvh(values=("0 90 0 0 0 0 10 0 0", "0 91 0 nan 5 0 12 0 0")), 20, 8,
+    "expected a channel value, found 'nan'")
+add("bvh_infinite_value.bvh", "bvh", bvh(values=("0 90 0 0 0 0 10 0 0", "0 91 0 1e999 5 0 12 0 0")),
+    20, 8, "the number '1e999' is too large")
+add("bvh_hex_value.bvh", "bvh", bvh(values=("0 90 0 0 0 0 0x10 0 0", "0 91 0 0 5 0 12 0 0")), 19, 14,
+    "expected a channel value, found '0x10'")
+add("bvh_unclosed_joint.bvh", "bvh", bvh().replace("  }\n}\nMOTION", "  }\nMOTION"), 15, 1,
+    "expected CHANNELS, JOINT, End Site or '}' in joint 'Hips', found 'MOTION'")
+add("bvh_truncated_hierarchy.bvh", "bvh", bvh()[:bvh().index("OFFSET 10") + 9], 8, 14,
+    "the file ends early; expected an OFFSET coordinate")
+add("bvh_duplicate_joint.bvh", "bvh", bvh().replace("JOINT LeftUpLeg", "JOINT Hips"), 6, 9,
+    "the joint name 'Hips' is used twice")
+add("bvh_offset_two_numbers.bvh", "bvh", bvh().replace("    OFFSET 10 0 0", "    OFFSET 10 0"), 9, 5,
+    "expected an OFFSET coordinate, found 'CHANNELS'")
+add("bvh_zero_frame_time.bvh", "bvh", bvh(frame_time="0"), 18, 13, "the frame time must be positive")
+add("bvh_huge_frame_count.bvh", "bvh", bvh(frames="999999999999"), 17, 9,
+    "the number of frames must be a whole number from 0 to 100000000, not '999999999999'")
+add("bvh_fractional_frame_count.bvh", "bvh", bvh(frames="2.5"), 17, 9,
+    "the number of frames must be a whole number from 0 to 100000000, not '2.5'")
+add("bvh_no_motion.bvh", "bvh", bvh().split("MOTION")[0], 16, 1,
+    "the file ends early; expected 'MOTION' after the hierarchy")
+add("bvh_second_root.bvh", "bvh", bvh().replace("MOTION", "ROOT Other\n{\n}\nMOTION", 1), 16, 1,
+    "a second ROOT; this program reads one skeleton a file")
+add("bvh_channels_in_end_site.bvh", "bvh", bvh(end="OFFSET 0 -40 0\n      CHANNELS 1 Xrotation"), 13, 7,
+    "an End Site has no CHANNELS")
+deep = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n"
+for i in range(1, 300):
+    deep += "JOINT j%d\n{\nOFFSET 0 0 1\n" % i
+add("bvh_deep_nesting.bvh", "bvh", deep, 3 * 256 + 3, 1, "joints nested deeper than 256 levels")
+
+# ---- BVH map files ------------------------------------------------------------------------
+M = ('{\n  "format": "human-bvh-map",\n  "version": 1,\n  "joints": [\n'
+     '    {"joint": "LowerBack", "segment": "pelvis", "to": "Spine"},\n'
+     '    {"joint": "LeftUpLeg", "segment": "left_thigh"}\n  ]\n}\n')
+add("map_unknown_joint.json", "map", M.replace('"LeftUpLeg"', '"LeftFemur"'), 6, 5,
+    "joint 'LeftFemur' is not in WALK")
+add("map_unknown_segment.json", "map", M.replace('"left_thigh"', '"left_femur"'), 6, 5,
+    "segment 'left_femur' is not in the model")
+add("map_bad_axis.json", "map", M.replace('  "joints"', '  "bvh_up": "up",\n  "joints"'), 4, 13,
+    '"bvh_up" must be one of +x, -x, +y, -y, +z, -z')
+add("map_negative_scale.json", "map", M.replace('  "joints"', '  "scale": -2,\n  "joints"'), 4, 12,
+    '"scale" must be positive')
+add("map_to_not_below.json", "map", M.replace('"to": "Spine"', '"to": "Hips"'), 5, 5,
+    "joint 'Hips' is not below joint 'LowerBack'")
+add("map_segment_twice.json", "map", M.replace('"left_thigh"', '"pelvis"'), 6, 5,
+    "segment 'pelvis' is mapped twice (first at line 5)")
+add("map_no_joints.json", "map", '{"format": "human-bvh-map", "version": 1, "joints": []}\n', 1, 53,
+    "the map lists no joints")
+
+with open(os.path.join(HERE, "cases.txt"), "w") as f:
+    f.write("# FILE|KIND|MESSAGE (written by make_cases.py)\n")
+    f.write("\n".join(cases) + "\n")
+# The names alone, for CMake (whose lists would split the messages at their semicolons).
+with open(os.path.join(HERE, "names.txt"), "w") as f:
+    f.write("\n".join(c.split("|")[0] for c in cases) + "\n")
+print(len(cases), "cases")

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# kill_writer.sh HUMAN STRESS MODEL DIR [TIMES]
+# Kills a process that saves a model over and over (human_save_stress) with SIGKILL at random
+# moments, TIMES times; after every kill the model file and its .bak must be whole models
+# (human info reads them) and the file must be a version the writer had finished.
+set -uo pipefail
+human=$1 stress=$2 model=$3 dir=$4 times=${5:-40}
+fail() { echo "FAIL: $*"; exit 1; }
+rm -rf "$dir" && mkdir -p "$dir"
+target=$dir/model.json
+cp "$model" "$target"
+kills_mid_save=0
+before=$(sed -n 's/^ *"name": "\(.*\)",$/\1/p' "$target" | head -n 1)
+for k in $(seq "$times"); do
+  "$stress" "$model" "$target" "$k" >"$dir/progress.txt" 2>&1 &
+  pid=$!
+  # Between 5 and 60 ms: long enough to be inside some save, not long enough to finish many.
+  sleep "0.0$(printf '%02d' $((5 + RANDOM % 55)))"
+  kill -KILL "$pid"
+  wait "$pid" 2>/dev/null
+  # A temporary file left behind means the kill landed inside a save.
+  ls "$dir"/model.json.tmp.* >/dev/null 2>&1 && kills_mid_save=$((kills_mid_save + 1))
+  rm -f "$dir"/model.json.tmp.* "$dir"/model.json.bak.tmp.*
+  "$human" info --json "$target" >"$dir/info.txt" 2>&1 || {
+    cat "$dir/info.txt"; fail "after kill $k the model file is not whole"; }
+  if [ -e "$target.bak" ]; then
+    "$human" info --json "$target.bak" >"$dir/info.txt" 2>&1 || {
+      cat "$dir/info.txt"; fail "after kill $k the backup is not whole"; }
+  fi
+  name=$(sed -n 's/^ *"name": "\(.*\)",$/\1/p' "$target" | head -n 1)
+  last=$(tail -n 1 "$dir/progress.txt")
+  [ -z "$last" ] && last=-1
+  # The file holds what it held before this run, or this run's last reported version, or the
+  # one after it (renamed into place, killed before reporting it).
+  if [ "$name" != "$before" ] && [ "$name" != "stress $k.$last" ] &&
+     [ "$name" != "stress $k.$((last + 1))" ]; then
+    fail "after kill $k the file holds '$name'; expected '$before' or run $k's version $last or $((last + 1))"
+  fi
+  before=$name
+done
+echo "ok: $times kills ($kills_mid_save inside a save); the file and its backup always whole"
+[ "$kills_mid_save" -gt 0 ] || fail "no kill landed inside a save; the test proved nothing"
