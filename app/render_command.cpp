@@ -214,8 +214,14 @@ int runBvh(const BvhArgs& args) {
     std::printf("%-16s frame %d written to %s\n", "posture", args.frame, args.postureOut.c_str());
   }
   if (!args.fitOut.empty()) {
+    // The standard shapes were made for the model's own segment lengths (and their paths are
+    // relative to its folder): the fitted model goes without them.
+    const bool hadShapes = !body.jointShapes.empty();
+    body.jointShapes.clear();
     human::saveBody(body, args.fitOut);
-    std::printf("%-16s written to %s\n", "model", args.fitOut.c_str());
+    std::printf(
+        "%-16s written to %s%s\n", "model", args.fitOut.c_str(),
+        hadShapes ? " (without the model's standard shapes, made for its own lengths)" : "");
   }
   if (!args.mapOut.empty()) {
     human::writeFileKeepingBackup(args.mapOut, human::formatBvhMap(map));

@@ -8,6 +8,7 @@
 
 #include "human/io.h"
 #include "human/posture.h"
+#include "human/shapes.h"
 
 namespace human::app {
 namespace {
@@ -25,10 +26,11 @@ bool parseInt(const std::string& s, long& out) {
   return true;
 }
 
-// A ModelError from the loader gets the file name in front.
-Body load(const std::string& path) {
+// Names the file in front of a ModelError.
+template <typename F>
+auto naming(const std::string& path, F f) {
   try {
-    return human::loadBody(path);
+    return f();
   } catch (const human::ModelError& e) {
     const std::string what = e.what();
     if (what.rfind(path, 0) == 0) throw;
@@ -104,7 +106,9 @@ std::string expandFrame(const std::string& pattern, int frame) {
 }
 
 Sequence::Sequence(const PostureArgs& args) {
-  model_ = std::make_unique<Body>(load(args.model));
+  model_ = std::make_unique<Body>(naming(args.model, [&] { return loadBody(args.model); }));
+  shapes_ = loadBodyJointShapes(*model_, args.model);
+  modelPath_ = args.model;
   if (!args.posture.empty() && !args.bvh.empty()) {
     throw ParseError("--posture and --bvh: give one or the other");
   }
@@ -117,10 +121,12 @@ Sequence::Sequence(const PostureArgs& args) {
     applyPosture(current_, p, &notes_);
     source_ = baseName(args.posture);
     frames_ = {-1};
+    shape();
     return;
   }
   if (args.bvh.empty()) {
     frames_ = {-1};
+    shape();
     return;
   }
   bvh_ = std::make_unique<Bvh>(loadBvh(args.bvh));
@@ -128,8 +134,15 @@ Sequence::Sequence(const PostureArgs& args) {
   if (args.bvhMap.empty()) notes_.push_back("BVH joints mapped by the " + map.source);
   retarget_ = std::make_unique<BvhRetarget>(*model_, *bvh_, map);
   if (args.fit) {
+    const Body original = *model_;
     model_ = std::make_unique<Body>(retarget_->fittedBody());
     retarget_ = std::make_unique<BvhRetarget>(*model_, *bvh_, map);
+    stretch_.assign(model_->size(), 1.0);
+    for (int i = 0; i < model_->size(); ++i) {
+      if (original.segment(i).length > 0) {
+        stretch_[i] = model_->segment(i).length / original.segment(i).length;
+      }
+    }
   }
   frames_ = parseFrames(args.frames, bvh_->frames);
   source_ = baseName(args.bvh);
@@ -143,6 +156,7 @@ const Body& Sequence::pose(size_t k) {
   if (!retarget_) return current_;
   const Posture p = retarget_->posture(last_);
   applyPosture(current_, p);
+  shape();
   // Measured motion is shown as measured; say once if it goes beyond the model's limits.
   if (k == 0 || k + 1 == frames_.size()) {
     int beyond = 0;
@@ -172,6 +186,35 @@ const Body& Sequence::pose(size_t k) {
     }
   }
   return current_;
+}
+
+void Sequence::shape() {
+  if (shapes_.empty()) return;
+  const std::vector<ShapeClamp> clamps =
+      naming(modelPath_, [&] { return applyJointShapes(current_, shapes_); });
+  // The standards were made for the model's own lengths: stretch them as --fit stretched the
+  // segments they shape.
+  if (!stretch_.empty()) {
+    for (const JointShapes& js : shapes_) {
+      for (int s : js.segmentsIn(current_)) {
+        for (Ring& r : current_.segment(s).rings) r.tz *= stretch_[s];
+      }
+    }
+  }
+  naming(modelPath_, [&] {
+    current_.validate();
+    return 0;
+  });
+  if (!clamps.empty() && !shapeClampNoted_) {
+    shapeClampNoted_ = true;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "%s: an orientation outside the standard shapes (%g degrees) was shaped as at "
+                  "%g degrees%s",
+                  modelPath_.c_str(), clamps[0].requested / kDeg, clamps[0].applied / kDeg,
+                  frames_.size() > 1 ? " (and maybe in other frames)" : "");
+    notes_.push_back(buf);
+  }
 }
 
 std::string Sequence::describe() const {

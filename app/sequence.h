@@ -10,6 +10,7 @@
 #include "human/body.h"
 #include "human/bvh.h"
 #include "human/retarget.h"
+#include "human/shapes.h"
 
 namespace human::app {
 
@@ -50,7 +51,13 @@ class Sequence {
   std::string describe() const;  ///< "walk.bvh frame 12" and the like, for frame k = last pose
 
  private:
+  void shape();  // SHAPE at the current posture for every joint with standard shapes
+
   std::unique_ptr<Body> model_;
+  std::vector<JointShapes> shapes_;
+  std::vector<double> stretch_;  // per segment: fitted length over the model's, with --fit
+  std::string modelPath_;
+  bool shapeClampNoted_ = false;
   std::unique_ptr<Bvh> bvh_;
   std::unique_ptr<BvhRetarget> retarget_;
   Body current_;

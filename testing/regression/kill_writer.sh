@@ -8,7 +8,7 @@ human=$1 stress=$2 model=$3 dir=$4 times=${5:-40}
 fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$dir" && mkdir -p "$dir"
 target=$dir/model.json
-cp "$model" "$target"
+"$stress" "$model" "$target" once || fail "could not write the first version"
 kills_mid_save=0
 before=$(sed -n 's/^ *"name": "\(.*\)",$/\1/p' "$target" | head -n 1)
 for k in $(seq "$times"); do

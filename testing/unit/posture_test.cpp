@@ -14,6 +14,13 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 
+// Largest element difference; element by element (GCC 12 warns falsely on a 4x4 norm here).
+double maxDifference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  double d = 0;
+  for (int i = 0; i < 16; ++i) d = std::max(d, std::abs(a.data()[i] - b.data()[i]));
+  return d;
+}
+
 std::string errorOf(const std::string& text) {
   try {
     parsePosture(text, "p.json");
@@ -63,14 +70,14 @@ TEST(PostureFile, LoadSaveLoadIsExactAndCloseToWhatWasSaved) {
   // The joints' text is stable; the root's rotation passes through a matrix, so it is close.
   const std::string qt = formatPosture(q), rt = formatPosture(r);
   EXPECT_EQ(rt.substr(rt.find("\"joints\"")), qt.substr(qt.find("\"joints\"")));
-  EXPECT_LT((r.root->matrix() - q.root->matrix()).norm(), 1e-14);
+  EXPECT_LT(maxDifference(*r.root, *q.root), 1e-14);
   ASSERT_EQ(q.joints.size(), p.joints.size());
   for (size_t k = 0; k < p.joints.size(); ++k) {
     EXPECT_EQ(q.joints[k].segment, p.joints[k].segment);
     EXPECT_LT((q.joints[k].angles - p.joints[k].angles).norm(), 1e-14);
     EXPECT_EQ(r.joints[k].angles, q.joints[k].angles);  // bit for bit
   }
-  EXPECT_LT((q.root->matrix() - p.root->matrix()).norm(), 1e-14);
+  EXPECT_LT(maxDifference(*q.root, *p.root), 1e-14);
   EXPECT_EQ(r.root->translation(), q.root->translation());
   EXPECT_EQ(q.joints[1].line, 9);  // the line of "lower_torso" in the text
 }
@@ -78,22 +85,30 @@ TEST(PostureFile, LoadSaveLoadIsExactAndCloseToWhatWasSaved) {
 TEST(PostureFile, ApplySetsListedJointsKeepsTheOthersAndClampsToLimits) {
   Body body = loadBody(models::defaultFigurePath());
   const int shank = body.find("right_shank"), thigh = body.find("right_thigh");
+  ASSERT_TRUE(body.segment(shank).limits[0]);
+  const double hi = body.segment(shank).limits[0]->second;  // the knee's largest flexion
   body.segment(thigh).pose = Eigen::Vector3d(0.2, 0, 0);
-  const std::string text = R"({"format": "human-posture", "version": 1,
-    "joints": {"right_shank": [-200, 0, 10]}})";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "{\"format\": \"human-posture\", \"version\": 1,\n"
+                "    \"joints\": {\"right_shank\": [%.17g, 0, 10]}}",
+                hi / kDeg + 40);
   std::vector<std::string> warnings;
   applyPosture(body, parsePosture(text, "p.json"), &warnings);
-  EXPECT_NEAR(body.segment(shank).pose.x(), -160 * kDeg, 1e-12);  // its limit
+  EXPECT_NEAR(body.segment(shank).pose.x(), hi, 1e-12);
   EXPECT_NEAR(body.segment(shank).pose.z(), 10 * kDeg, 1e-12);
   EXPECT_NEAR(body.segment(thigh).pose.x(), 0.2, 1e-15);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_EQ(warnings[0],
-            "p.json:2:16: rx of 'right_shank' clamped from -200 to -160 degrees (its limit)");
+  char want[200];
+  std::snprintf(want, sizeof want,
+                "p.json:2:16: rx of 'right_shank' clamped from %g to %g degrees (its limit)",
+                hi / kDeg + 40, hi / kDeg);
+  EXPECT_EQ(warnings[0], want);
 
   std::string unclamped = text;
   unclamped.replace(unclamped.find("\"joints\""), 0, "\"clamp_to_limits\": false, ");
   applyPosture(body, parsePosture(unclamped, "p.json"));
-  EXPECT_NEAR(body.segment(shank).pose.x(), -200 * kDeg, 1e-12);
+  EXPECT_NEAR(body.segment(shank).pose.x(), hi + 40 * kDeg, 1e-12);
 }
 
 TEST(PostureFile, UnknownSegmentNamesItsPlaceAndLeavesTheBodyAlone) {
