@@ -7,6 +7,7 @@ add_library(human_core
   src/editor.cpp
   src/grid.cpp
   src/bvh.cpp
+  src/c_api.cpp
   src/json.cpp
   src/io.cpp
   src/mesh.cpp

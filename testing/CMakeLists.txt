@@ -6,6 +6,8 @@ add_executable(human_unit_tests
   unit/body_test.cpp
   unit/compare_test.cpp
   unit/editor_test.cpp
+  unit/bvh_test.cpp
+  unit/c_api_test.cpp
   unit/io_test.cpp
   unit/shapes_test.cpp
   unit/subdivision_test.cpp
@@ -68,3 +70,12 @@ target_compile_definitions(bench_subdivision PRIVATE HUMAN_DATA_DIR="${HUMAN_DAT
 if(HUMAN_WITH_VTK)
   add_subdirectory(interaction)
 endif()
+# The C interface of thesis Appendix A: an example program in C that checks what it does.
+add_executable(human_c_example c_api/example.c)
+target_link_libraries(human_c_example PRIVATE human_core m)
+set_target_properties(human_c_example PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                                 LINKER_LANGUAGE CXX)
+add_test(NAME c_api_example_program
+  COMMAND human_c_example ${HUMAN_DATA_DIR}/default.json ${HUMAN_DATA_DIR}/postures/stride.json)
+set_tests_properties(c_api_example_program PROPERTIES TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "all checks passed" LABELS "c_api")
