@@ -99,6 +99,12 @@ struct BvhArgs {
   std::string postureOut, fitOut, mapOut;
   bool fit = false;
 };
+struct DigitizedArgs {
+  std::string model, read, output, write;
+};
+/// Reads a digitized description (thesis 7.3) into a model and saves it, or writes a model's.
+int runDigitized(const DigitizedArgs& args);
+
 /// Summarises a BVH and its mapping onto a model; writes a frame's posture, the fitted model
 /// or the map in use when asked.
 int runBvh(const BvhArgs& args);

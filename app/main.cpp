@@ -154,6 +154,19 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   exportCmd->add_flag("-q,--quiet", exportArgs.quiet, "No progress or notes on stderr");
 
+  human::app::DigitizedArgs digitized;
+  CLI::App* digitizedCmd = app.add_subcommand(
+      "digitized",
+      "Read the digitized description of thesis 7.3 ((segment rx ry rz (ring1 tz (x1 y1 ...) "
+      "...)) into a model, or write a model's (needs no display)");
+  digitizedCmd->add_option("model", digitized.model, "Model file (JSON)")->required();
+  auto* readOpt = digitizedCmd->add_option("--read", digitized.read,
+                                           "Digitized description to read into the model");
+  digitizedCmd->add_option("-o,--output", digitized.output, "Where the new model goes (--read)")
+      ->needs(readOpt);
+  digitizedCmd->add_option("--write", digitized.write, "Write the model's digitized description")
+      ->excludes(readOpt);
+
   human::app::BvhArgs bvhArgs;
   CLI::App* bvhCmd = app.add_subcommand(
       "bvh",
@@ -279,6 +292,7 @@ int run(int argc, char** argv) {
     return human::app::runEdit(edit);
   }
   if (*exportCmd) return human::app::runExport(exportArgs);
+  if (*digitizedCmd) return human::app::runDigitized(digitized);
   if (*bvhCmd) {
     bvhArgs.fit = !bvhArgs.fitOut.empty();
     return human::app::runBvh(bvhArgs);

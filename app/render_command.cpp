@@ -2,13 +2,16 @@
 // or written as meshes, one frame or a sequence.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 
 #include "commands.h"
+#include "human/digitized.h"
 #include "human/io.h"
 #include "human/mesh.h"
 #include "human/posture.h"
+#include "human/shapes.h"
 #include "human/tessellate.h"
 #include "human/widgets/frame_renderer.h"
 #include "human/widgets/image_compare.h"
@@ -173,6 +176,60 @@ int runExport(const ExportArgs& args) {
   }
   printNotes(seq, args.quiet);
   if (outputs.size() > 1) progress.finish();
+  return kOk;
+}
+
+int runDigitized(const DigitizedArgs& args) {
+  if (args.read.empty() == args.write.empty()) {
+    throw ParseError("human digitized: give --read FILE -o MODEL, or --write FILE");
+  }
+  if (!args.read.empty() && args.output.empty()) {
+    throw ParseError("human digitized --read: say with -o where the new model goes");
+  }
+  PostureArgs pa;
+  pa.model = args.model;
+  human::Body body = Sequence(pa).model();
+  if (!args.read.empty()) {
+    const std::vector<human::DigitizedSegment> entries = human::loadDigitized(args.read);
+    const std::vector<human::JointShapes> shapes = human::loadBodyJointShapes(body, args.model);
+    human::applyDigitized(body, entries, args.read);
+    // Standard shapes would reshape a described segment when the model loads: drop those, and
+    // keep the others' paths right from the new model's folder.
+    namespace fs = std::filesystem;
+    const fs::path from = fs::absolute(args.model).parent_path();
+    const fs::path to = fs::absolute(args.output).parent_path();
+    std::vector<human::JointShapesRef> kept;
+    int dropped = 0;
+    for (size_t k = 0; k < body.jointShapes.size() && k < shapes.size(); ++k) {
+      bool described = false;
+      for (const human::DigitizedSegment& d : entries) {
+        described = described || (!d.rings.empty() &&
+                                  (d.segment == shapes[k].child || d.segment == shapes[k].parent));
+      }
+      if (described) {
+        ++dropped;
+        continue;
+      }
+      human::JointShapesRef ref = body.jointShapes[k];
+      if (fs::path(ref.file).is_relative()) {
+        ref.file = fs::weakly_canonical(from / ref.file).lexically_relative(to).string();
+      }
+      kept.push_back(ref);
+    }
+    body.jointShapes = kept;
+    human::saveBody(body, args.output);
+    std::printf("%s: %s read into the model%s\n", args.output.c_str(), args.read.c_str(),
+                dropped ? " (the standard shapes of the joints it describes are left out)" : "");
+    return kOk;
+  }
+  std::vector<std::string> dropped;
+  human::writeFileKeepingBackup(args.write, human::formatDigitized(body, &dropped));
+  if (!dropped.empty()) {
+    std::fprintf(stderr,
+                 "human: %zu tilted rings were written untilted (the form of thesis 7.3 has no "
+                 "tilt), the first: %s\n",
+                 dropped.size(), dropped[0].c_str());
+  }
   return kOk;
 }
 

@@ -8,6 +8,7 @@ add_library(human_core
   src/grid.cpp
   src/bvh.cpp
   src/c_api.cpp
+  src/digitized.cpp
   src/json.cpp
   src/io.cpp
   src/mesh.cpp

@@ -3,7 +3,7 @@
 
 Each line of cases.txt is  FILE|KIND|MESSAGE  where KIND says which command reads the file
 (model: human info; posture: human export --posture; bvh: human bvh; map: human bvh --bvh-map;
-digitized: human info) and MESSAGE is the exact text "FILE:LINE:COLUMN: what is wrong" that
+digitized: human digitized --read) and MESSAGE is the exact text "FILE:LINE:COLUMN: what is wrong" that
 the command must print, with exit code 2. names.txt lists the file names alone, for CMake. Run: python3 make_cases.py (writes beside
 itself).
 """
@@ -223,6 +223,26 @@ add("map_segment_twice.json", "map", M.replace('"left_thigh"', '"pelvis"'), 6, 5
     "segment 'pelvis' is mapped twice (first at line 5)")
 add("map_no_joints.json", "map", '{"format": "human-bvh-map", "version": 1, "joints": []}\n', 1, 53,
     "the map lists no joints")
+
+# ---- digitized descriptions (thesis 7.3) ---------------------------------------------------
+SQ = "(0.1 0 0 0.1 -0.1 0 0 -0.1)"
+add("digitized_unknown_segment.dig", "digitized", "(right_femur 10 0 0 ())\n", 1, 1,
+    "segment 'right_femur' is not in the model")
+add("digitized_unclosed.dig", "digitized", "(right_thigh 10 0 0\n  (ring1 0 %s)\n" % SQ, 3, 1,
+    "expected ')' to end the segment, found the end of the file")
+add("digitized_wrong_ring_label.dig", "digitized",
+    "(right_thigh 10 0 0\n  (ring1 0 %s\n   ring3 0.2 %s))\n" % (SQ, SQ), 3, 4,
+    "expected ring2 or ')', found 'ring3'")
+add("digitized_odd_coordinates.dig", "digitized", "(right_thigh 10 0 0\n  (ring1 0 (0.1 0 0)))\n",
+    2, 20, "ring1 has an odd number of coordinates (x y pairs)")
+add("digitized_nan_angle.dig", "digitized", "(right_thigh nan 0 0 ())\n", 1, 14,
+    "expected rx (degrees), found 'nan'")
+add("digitized_binary_garbage.dig", "digitized", bytes([0x89, 0x50, 0x4e, 0x47]) * 16, 1, 1,
+    "expected '(' to start a segment, found '\\x89PNG\\x89PNG\\x89PNG\\x89PNG\\x89PNG\\x89PNG...'",
+    binary=True)
+add("digitized_point_count_mismatch.dig", "digitized", "(right_hand 0 0 0\n  (ring1 0 %s\n   ring2 0.1 %s))\n" % (SQ, SQ),
+    1, 1, "segment 'right_hand': ring 0 has 4 points but the other rings of its chain (from "
+    "'right_clavicle') have 6")
 
 with open(os.path.join(HERE, "cases.txt"), "w") as f:
     f.write("# FILE|KIND|MESSAGE (written by make_cases.py)\n")

@@ -16,7 +16,8 @@ mkdir -p "$out"
 target=$out/$name.obj
 rm -f "$target"
 case $kind in
-  model | digitized) cmd=("$human" info "$file") ;;
+  model) cmd=("$human" info "$file") ;;
+  digitized) cmd=("$human" digitized "$model" --read "$file" -o "$target") ;;
   posture) cmd=("$human" export "$model" --posture "$file" -o "$target") ;;
   bvh) cmd=("$human" bvh "$file" "$model") ;;
   map) cmd=("$human" bvh "$walk" "$model" --bvh-map "$file") ;;
