@@ -17,6 +17,8 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(HUMAN_WITH_VTK "Build the VTK widgets and the human executable" ON)
 option(HUMAN_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 option(HUMAN_TESTS "Build the tests and benchmarks" ON)
+option(HUMAN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HUMAN_FUZZ "Build the libFuzzer targets (needs clang and libclang-rt-14-dev)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(HUMAN_NATIVE)
@@ -25,6 +27,15 @@ if(HUMAN_NATIVE)
   if(HUMAN_HAS_MARCH_NATIVE)
     add_compile_options($<$<CONFIG:Release>:-march=native>)
   endif()
+endif()
+
+if(HUMAN_SANITIZE OR HUMAN_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HUMAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in all the code
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

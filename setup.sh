@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake g++ make pkg-config libvtk9-dev libeigen3-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libcli11-dev nlohmann-json3-dev libosd-dev xvfb xauth libgl1-mesa-dri)
+          libbenchmark-dev libcli11-dev nlohmann-json3-dev libosd-dev xvfb xauth libgl1-mesa-dri
+          clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

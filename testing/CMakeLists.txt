@@ -36,6 +36,9 @@ target_compile_definitions(bench PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
 if(HUMAN_WITH_VTK)
   add_subdirectory(bad_input)
 endif()
+if(HUMAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(HUMAN_WITH_VTK AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
   add_subdirectory(regression)
@@ -80,3 +83,8 @@ add_test(NAME c_api_example_program
   COMMAND human_c_example ${HUMAN_DATA_DIR}/default.json ${HUMAN_DATA_DIR}/postures/stride.json)
 set_tests_properties(c_api_example_program PROPERTIES TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "all checks passed" LABELS "c_api")
+
+# Under the sanitizers the knee sweep takes about 6 minutes on 2 cores instead of 10 seconds.
+if(HUMAN_SANITIZE AND TEST knee_sweep_keeps_volume_without_folding)
+  set_tests_properties(knee_sweep_keeps_volume_without_folding PROPERTIES TIMEOUT 1200)
+endif()

@@ -20,12 +20,15 @@ using Type = json::Value::Type;
 }  // namespace
 
 Eigen::Vector3d jointAngles(const Eigen::Matrix3d& r) {
-  // R_y R_x R_z: row 1 is (cx sz, cx cz, -sx); column 2 is (sy cx, -sx, cy cx).
+  // R_y R_x R_z: row 1 is (cx sz, cx cz, -sx). rz from it, then R R_z(-rz) = R_y R_x, whose
+  // entries give ry and rx well even near the lock (cx -> 0), where rz is poorly determined
+  // and ry takes up what rz leaves.
   const double cx = std::hypot(r(1, 0), r(1, 1));
-  const double rx = std::atan2(-r(1, 2), cx);
-  if (cx > 1e-9) return {rx, std::atan2(r(0, 2), r(2, 2)), std::atan2(r(1, 0), r(1, 1))};
-  // Gimbal lock: with rz = 0, row 0 is (cy, sy sx, sy cx) and row 2 (-sy, cy sx, cy cx).
-  return {rx, std::atan2(-r(2, 0), r(0, 0)), 0.0};
+  const double rz = cx > 1e-12 ? std::atan2(r(1, 0), r(1, 1)) : 0.0;
+  const Eigen::Matrix3d yx =
+      r * Eigen::AngleAxisd(-rz, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // R_y R_x = [[cy, sy sx, sy cx], [0, cx, -sx], [-sy, cy sx, cy cx]].
+  return {std::atan2(-yx(1, 2), yx(1, 1)), std::atan2(-yx(2, 0), yx(0, 0)), rz};
 }
 
 Posture parsePosture(const std::string& text, const std::string& name) {

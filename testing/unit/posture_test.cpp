@@ -46,7 +46,8 @@ TEST(JointAngles, InvertJointRotationEverywhereIncludingGimbalLock) {
   std::uniform_real_distribution<double> any(-M_PI, M_PI), half(-M_PI / 2, M_PI / 2);
   for (int k = 0; k < 2000; ++k) {
     Eigen::Vector3d a(half(rng), any(rng), any(rng));
-    if (k % 10 == 0) a.x() = (k % 20 == 0 ? 1 : -1) * M_PI / 2;  // gimbal lock
+    if (k % 10 == 0) a.x() = (k % 20 == 0 ? 1 : -1) * M_PI / 2;                       // gimbal lock
+    if (k % 10 == 5) a.x() = (k % 20 == 5 ? 1 : -1) * (M_PI / 2 - 1e-5 * half(rng));  // near it
     const Eigen::Matrix3d r = jointRotation(a);
     const Eigen::Vector3d b = jointAngles(r);
     EXPECT_LT((jointRotation(b) - r).norm(), 1e-12) << a.transpose();

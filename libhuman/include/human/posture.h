@@ -12,7 +12,8 @@
 namespace human {
 
 /// Angles (rx, ry, rz) with R_y(ry) R_x(rx) R_z(rz) = r, the inverse of jointRotation(); rx is
-/// in [-pi/2, pi/2]. At rx = +-pi/2 (where ry and rz turn about the same axis) rz is 0.
+/// in [-pi/2, pi/2]. At rx = +-pi/2 (where ry and rz turn about the same axis) rz is 0. The
+/// angles rebuild `r` to rounding error everywhere, the lock's neighbourhood included.
 Eigen::Vector3d jointAngles(const Eigen::Matrix3d& r);
 
 /// A posture: angles for some or all segments, by name, and optionally the root's placement.
