@@ -12,7 +12,7 @@ namespace human {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-constexpr size_t kMaxBytes = 64u << 20;
+constexpr size_t kMaxBytes = 16u << 20;
 constexpr size_t kMaxEntries = 1000, kMaxRings = 1000, kMaxNumbers = 2000;
 
 struct Token {

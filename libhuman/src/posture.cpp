@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 constexpr int kVersion = 1;
-constexpr size_t kMaxBytes = 16u << 20;
+constexpr size_t kMaxBytes = 1u << 20;  // a posture of 1000 joints is about 50 KB
 constexpr size_t kMaxJoints = 1000;
 
 using json::Value;
@@ -29,6 +29,20 @@ Eigen::Vector3d jointAngles(const Eigen::Matrix3d& r) {
       r * Eigen::AngleAxisd(-rz, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   // R_y R_x = [[cy, sy sx, sy cx], [0, cx, -sx], [-sy, cy sx, cy cx]].
   return {std::atan2(-yx(1, 2), yx(1, 1)), std::atan2(-yx(2, 0), yx(0, 0)), rz};
+}
+
+Eigen::Isometry3d RootPlacement::transform() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(position);
+  t.rotate(jointRotation(angles));
+  return t;
+}
+
+RootPlacement RootPlacement::of(const Eigen::Isometry3d& t) {
+  RootPlacement r;
+  r.position = t.translation();
+  r.angles = jointAngles(t.linear());
+  return r;
 }
 
 Posture parsePosture(const std::string& text, const std::string& name) {
@@ -51,12 +65,11 @@ Posture parsePosture(const std::string& text, const std::string& name) {
   if (const Value* root = doc.find("root")) {
     rd.expectType(*root, Type::Object, "\"root\"");
     rd.allowOnly(*root, {"position", "rotation_deg"}, "\"root\"");
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translate(rd.vec3(rd.require(*root, "position", "\"root\""), "the root \"position\""));
-    t.rotate(jointRotation(
-        rd.vec3(rd.require(*root, "rotation_deg", "\"root\""), "the root \"rotation_deg\"") *
-        kDeg));
-    p.root = t;
+    RootPlacement r;
+    r.position = rd.vec3(rd.require(*root, "position", "\"root\""), "the root \"position\"");
+    r.angles =
+        rd.vec3(rd.require(*root, "rotation_deg", "\"root\""), "the root \"rotation_deg\"") * kDeg;
+    p.root = r;
   }
   const Value& joints = rd.require(doc, "joints", "the posture file");
   rd.expectType(joints, Type::Object, "\"joints\"");
@@ -86,8 +99,8 @@ std::string formatPosture(const Posture& p) {
   if (!p.model.empty()) o << "  \"model\": " << json::quote(p.model) << ",\n";
   o << "  \"clamp_to_limits\": " << (p.clampToLimits ? "true" : "false") << ",\n";
   if (p.root) {
-    o << "  \"root\": {\"position\": " << formatVector(p.root->translation())
-      << ", \"rotation_deg\": " << formatDegreesVector(jointAngles(p.root->linear())) << "},\n";
+    o << "  \"root\": {\"position\": " << formatVector(p.root->position)
+      << ", \"rotation_deg\": " << formatDegreesVector(p.root->angles) << "},\n";
   }
   o << "  \"joints\": {";
   for (size_t i = 0; i < p.joints.size(); ++i) {
@@ -105,7 +118,7 @@ void savePosture(const Posture& p, const std::string& path) {
 Posture postureOf(const Body& body) {
   Posture p;
   p.model = body.name;
-  p.root = body.root;
+  p.root = RootPlacement::of(body.root);
   for (const Segment& s : body.segments()) p.joints.push_back({s.name, s.pose, 0, 0});
   return p;
 }
@@ -122,8 +135,10 @@ void applyPosture(Body& body, const Posture& p, std::vector<std::string>* warnin
                     "'");
   }
   if (p.root) {
-    if (!p.root->matrix().allFinite()) throw ParseError(where + ": the root must be finite");
-    out.root = *p.root;
+    if (!p.root->position.allFinite() || !p.root->angles.allFinite()) {
+      throw ParseError(where + ": the root must be finite");
+    }
+    out.root = p.root->transform();
   }
   std::vector<char> seen(body.size(), 0);
   for (const Posture::Joint& j : p.joints) {

@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 constexpr int kVersion = 1;
-constexpr size_t kMaxBytes = 4u << 20;
+constexpr size_t kMaxBytes = 1u << 20;  // each JSON value costs about 130 bytes parsed
 constexpr size_t kMaxEntries = 10000;
 
 using json::Value;
@@ -454,7 +454,7 @@ Posture BvhRetarget::posture(int f) const {
   Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
   placement.translate(toFigure(pose[rt.joint].translation()));
   placement.rotate(world[root] * jointRotation(body_.segment(root).restRotation).transpose());
-  p.root = placement;
+  p.root = RootPlacement::of(placement);
   for (const Target& t : targets_) {
     const Segment& seg = body_.segment(t.segment);
     Eigen::Vector3d angles = Eigen::Vector3d::Zero();

@@ -68,18 +68,16 @@ TEST(PostureFile, LoadSaveLoadIsExactAndCloseToWhatWasSaved) {
   const Posture p = postureOf(body);
   const Posture q = parsePosture(formatPosture(p), "saved.json");
   const Posture r = parsePosture(formatPosture(q), "saved-again.json");
-  // The joints' text is stable; the root's rotation passes through a matrix, so it is close.
-  const std::string qt = formatPosture(q), rt = formatPosture(r);
-  EXPECT_EQ(rt.substr(rt.find("\"joints\"")), qt.substr(qt.find("\"joints\"")));
-  EXPECT_LT(maxDifference(*r.root, *q.root), 1e-14);
+  EXPECT_EQ(formatPosture(r), formatPosture(q));
   ASSERT_EQ(q.joints.size(), p.joints.size());
   for (size_t k = 0; k < p.joints.size(); ++k) {
     EXPECT_EQ(q.joints[k].segment, p.joints[k].segment);
     EXPECT_LT((q.joints[k].angles - p.joints[k].angles).norm(), 1e-14);
     EXPECT_EQ(r.joints[k].angles, q.joints[k].angles);  // bit for bit
   }
-  EXPECT_LT(maxDifference(*q.root, *p.root), 1e-14);
-  EXPECT_EQ(r.root->translation(), q.root->translation());
+  EXPECT_LT(maxDifference(q.root->transform(), p.root->transform()), 1e-14);
+  EXPECT_EQ(r.root->position, q.root->position);
+  EXPECT_EQ(r.root->angles, q.root->angles);
   EXPECT_EQ(q.joints[1].line, 9);  // the line of "lower_torso" in the text
 }
 

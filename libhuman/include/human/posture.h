@@ -16,6 +16,15 @@ namespace human {
 /// angles rebuild `r` to rounding error everywhere, the lock's neighbourhood included.
 Eigen::Vector3d jointAngles(const Eigen::Matrix3d& r);
 
+/// Where the root goes: T(position) R(angles), angles (rx, ry, rz) in radians as jointRotation.
+struct RootPlacement {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d transform() const;
+  /// The placement of `t` (its rotation taken apart by jointAngles).
+  static RootPlacement of(const Eigen::Isometry3d& t);
+};
+
 /// A posture: angles for some or all segments, by name, and optionally the root's placement.
 struct Posture {
   struct Joint {
@@ -27,7 +36,7 @@ struct Posture {
   std::string model;   ///< name of the model it was made for (informative)
   /// Whether applying clamps the angles to the joint limits (false for measured motion).
   bool clampToLimits = true;
-  std::optional<Eigen::Isometry3d> root;  ///< the root's placement, when the posture sets it
+  std::optional<RootPlacement> root;  ///< the root's placement, when the posture sets it
   std::vector<Joint> joints;
 };
 
