@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "human/body.h"
-
 #include "sequence.h"
 
 namespace human::app {
@@ -20,10 +19,10 @@ enum Exit { kOk = 0, kDifferent = 1, kBadInput = 2, kInternal = 3 };
 struct RenderArgs {
   PostureArgs postures;  ///< the model; --posture, or --bvh with --frames, --bvh-map, --fit
   std::string smoothing = "cardinal";  ///< cardinal, subdivision, subdivision-interpolating
-  std::string output;            ///< may hold {frame}
-  std::string draw = "surface";  ///< surface, grid or both
-  std::string background;        ///< empty: the thesis's light green
-  std::string reference;         ///< a baseline PNG to compare with (may hold {frame})
+  std::string output;                  ///< may hold {frame}
+  std::string draw = "surface";        ///< surface, grid or both
+  std::string background;              ///< empty: the thesis's light green
+  std::string reference;               ///< a baseline PNG to compare with (may hold {frame})
   double threshold = 0.15;
   std::string diff;  ///< where the difference image goes; default OUTPUT.diff.png
   bool quiet = false;

@@ -152,6 +152,11 @@ int run(int argc, char** argv) {
   exportCmd->add_option("--samples", exportArgs.samples, "Samples per patch edge")
       ->check(CLI::Range(2, 64))
       ->capture_default_str();
+  exportCmd
+      ->add_option("--smoothing", exportArgs.smoothing,
+                   "cardinal (the thesis's patches), subdivision or subdivision-interpolating")
+      ->check(CLI::IsMember(smoothings))
+      ->capture_default_str();
   exportCmd->add_flag("-q,--quiet", exportArgs.quiet, "No progress or notes on stderr");
 
   human::app::DigitizedArgs digitized;

@@ -12,6 +12,7 @@
 #include "human/mesh.h"
 #include "human/posture.h"
 #include "human/shapes.h"
+#include "human/subdivision.h"
 #include "human/tessellate.h"
 #include "human/widgets/frame_renderer.h"
 #include "human/widgets/image_compare.h"
@@ -69,10 +70,10 @@ int runRender(const RenderArgs& args) {
 
   // Tessellate every frame first: the cameras frame the whole range, so the figure does not
   // jump about, and every input problem shows before the X server starts.
-  human::Tessellator tessellator(args.samples);
+  human::Surfacer surfacer(*human::parseSmoothing(args.smoothing), args.samples);
   double bounds[6] = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
   for (size_t k = 0; k < seq.frames().size(); ++k) {
-    const human::Mesh& mesh = tessellator.update(seq.pose(k));
+    const human::Mesh& mesh = surfacer.build(seq.pose(k));
     const human::MeshMeasures m = human::measure(mesh);
     if (!m.boundsMin.allFinite() || !m.boundsMax.allFinite()) {
       throw ModelError("frame " + std::to_string(seq.frames()[k]) +
@@ -105,16 +106,18 @@ int runRender(const RenderArgs& args) {
   int different = 0;
   for (size_t k = 0; k < outputs.size(); ++k) {
     const human::Body& body = seq.pose(k);
-    const human::Mesh& mesh = tessellator.update(body);
+    const human::Mesh& mesh = surfacer.build(body);
     if (options.render.four) {
       // No paths, dates or versions here: the same model must give the same image anywhere.
       std::ostringstream info;
       info << "MODEL  " << (body.name.empty() ? "(unnamed)" : body.name) << "  ("
            << baseName(args.postures.model) << ")";
       if (!seq.describe().empty()) info << "      POSTURE  " << seq.describe();
-      info << "      SEGMENTS  " << body.size() << "      PATCHES  "
-           << grouped(tessellator.stats().patchesTotal) << "      TRIANGLES  "
-           << grouped(static_cast<long long>(mesh.triangles.size()));
+      info << "      SEGMENTS  " << body.size() << "      PATCHES  " << grouped(surfacer.patches())
+           << "      TRIANGLES  " << grouped(static_cast<long long>(mesh.triangles.size()));
+      if (surfacer.smoothing() != human::Smoothing::Cardinal) {
+        info << "      SMOOTHING  " << human::smoothingName(surfacer.smoothing());
+      }
       renderer.setInfoText(info.str());
     }
     renderer.show(body, mesh);
@@ -163,11 +166,11 @@ int runExport(const ExportArgs& args) {
   }
   Sequence seq(args.postures);
   const std::vector<std::string> outputs = outputNames(args.output, seq, "-o");
-  human::Tessellator tessellator(args.samples);
+  human::Surfacer surfacer(*human::parseSmoothing(args.smoothing), args.samples);
   Progress progress(static_cast<int>(outputs.size()), args.quiet, "meshes");
   for (size_t k = 0; k < outputs.size(); ++k) {
     const human::Body& body = seq.pose(k);
-    const human::Mesh& mesh = tessellator.update(body);
+    const human::Mesh& mesh = surfacer.build(body);
     for (const auto& p : mesh.positions) {
       if (!p.allFinite()) throw ModelError(outputs[k] + ": the surface is not finite");
     }

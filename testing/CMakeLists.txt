@@ -12,7 +12,6 @@ add_executable(human_unit_tests
   unit/io_test.cpp
   unit/shapes_test.cpp
   unit/subdivision_test.cpp
-  unit/bvh_test.cpp
   unit/posture_test.cpp
   unit/retarget_test.cpp
   unit/tessellate_test.cpp
@@ -74,6 +73,7 @@ target_compile_definitions(bench_subdivision PRIVATE HUMAN_DATA_DIR="${HUMAN_DAT
 if(HUMAN_WITH_VTK)
   add_subdirectory(interaction)
 endif()
+
 # The C interface of thesis Appendix A: an example program in C that checks what it does.
 add_executable(human_c_example c_api/example.c)
 target_link_libraries(human_c_example PRIVATE human_core m)

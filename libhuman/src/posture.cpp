@@ -115,7 +115,7 @@ void savePosture(const Posture& p, const std::string& path) {
   writeFileKeepingBackup(path, formatPosture(p));
 }
 
-Posture postureOf(const Body& body) {
+Posture postureOfBody(const Body& body) {
   Posture p;
   p.model = body.name;
   p.root = RootPlacement::of(body.root);

@@ -65,7 +65,7 @@ TEST(PostureFile, LoadSaveLoadIsExactAndCloseToWhatWasSaved) {
     body.segment(i).pose = Eigen::Vector3d(u(rng), u(rng), u(rng));
   body.root.translate(Eigen::Vector3d(0.25, -1.0 / 3, 0.1));
   body.root.rotate(jointRotation(Eigen::Vector3d(0.1, 0.7, -0.3)));
-  const Posture p = postureOf(body);
+  const Posture p = postureOfBody(body);
   const Posture q = parsePosture(formatPosture(p), "saved.json");
   const Posture r = parsePosture(formatPosture(q), "saved-again.json");
   EXPECT_EQ(formatPosture(r), formatPosture(q));
@@ -155,12 +155,12 @@ TEST(SaveWithBackup, KeepsThePreviousFileAsBak) {
   std::remove(path.c_str());
   std::remove((path + ".bak").c_str());
   Body body = loadBody(models::defaultFigurePath());
-  Posture first = postureOf(body);
+  Posture first = postureOfBody(body);
   savePosture(first, path);
   std::ifstream noBak(path + ".bak");
   EXPECT_FALSE(noBak.good()) << "a first save has nothing to back up";
   body.segment(3).pose.x() = 0.5;
-  const Posture second = postureOf(body);
+  const Posture second = postureOfBody(body);
   savePosture(second, path);
   EXPECT_EQ(formatPosture(loadPosture(path)), formatPosture(second));
   EXPECT_EQ(formatPosture(loadPosture(path + ".bak")), formatPosture(first));

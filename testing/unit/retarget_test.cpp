@@ -61,7 +61,7 @@ TEST(BvhRetarget, FigureToBvhAndBackReproducesEveryJointAndOrientation) {
     for (int i = 0; i < b.size(); ++i) b.segment(i).pose = Vector3d(u(rng), u(rng), u(rng));
     b.root = Eigen::Translation3d(u(rng), u(rng), 1 + u(rng)) *
              Eigen::AngleAxisd(u(rng), Vector3d(0.3, 0.2, 1).normalized());
-    frames.push_back(postureOf(b));
+    frames.push_back(postureOfBody(b));
     frames.back().clampToLimits = false;
   }
   const Bvh bvh = parseBvh(formatBvh(bvhFromPostures(body, frames, 1.0 / 30)), "figure.bvh");

@@ -50,7 +50,7 @@ std::string formatPosture(const Posture& posture);
 void savePosture(const Posture& posture, const std::string& path);
 
 /// Every segment's angles and the root placement of `body`.
-Posture postureOf(const Body& body);
+Posture postureOfBody(const Body& body);
 /// Sets the listed segments' angles (the others keep theirs) and the root, if given. With
 /// clampToLimits, angles beyond a joint's limits are clamped and each clamp is reported in
 /// `warnings`. A segment name that is not in the body throws ParseError naming the posture
