@@ -3,7 +3,8 @@
 # Runs every libFuzzer target (or the ones named) for SECONDS each, starting from its seed
 # corpus (testing/fuzz/seeds/TARGET) and a working corpus in BUILD_DIR/fuzz-corpus/TARGET.
 # Fails on the first target that finds a crash, a leak, a hang (10 s an input) or an input
-# taking more than 2 GiB; the input is left in BUILD_DIR/fuzz-artifacts/.
+# taking more than 2 GiB; the input is left in BUILD_DIR/fuzz-artifacts/. The seed is fixed
+# (FUZZ_SEED, 1 by default) so that a run repeats the inputs of the runs before it.
 set -euo pipefail
 build=$1 seconds=$2
 shift 2
@@ -15,7 +16,7 @@ for t in "${targets[@]}"; do
   corpus=$build/fuzz-corpus/$t
   mkdir -p "$corpus"
   echo "fuzz: $t for $seconds s"
-  "$build/bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  "$build/bin/$t" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" "$corpus" "$here/seeds/$t" \
     2>"$build/fuzz-$t.log" || {
     tail -n 40 "$build/fuzz-$t.log"
