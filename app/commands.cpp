@@ -15,6 +15,7 @@
 #include "human/shapes.h"
 #include "human/subdivision.h"
 #include "human/tessellate.h"
+#include "human/widgets/commands.h"
 #include "human/widgets/modeller_window.h"
 #include "human/widgets/render.h"
 #include "private_x_server.h"
@@ -195,14 +196,10 @@ int runEdit(const EditArgs& args) {
   const human::Body body = load(model);
 
   hw::ModellerOptions options;
-  options.modelPath = args.saveAs.empty() ? model : args.saveAs;
-  options.sourcePath = model;
   options.slotDirectory =
       args.slots.empty() ? xdgDir("XDG_DATA_HOME", ".local/share") + "/human/slots" : args.slots;
   options.menuDwellSeconds = args.dwell;
   options.samples = args.samples;
-  // MOVE JOINT and loaded postures shape the joints with the model's standard shapes.
-  options.shapeHook = human::jointShapesHook(human::loadBodyJointShapes(body, model));
 
   hw::EditOptions edit;
   edit.width = args.width;
@@ -227,7 +224,10 @@ int runEdit(const EditArgs& args) {
     }
     xserver.emplace(args.width, args.height, args.verbose);
   }
-  hw::runModeller(body, options, keys, edit);
+  // MOVE JOINT and loaded postures shape the joints with the model's standard shapes.
+  hw::runModeller(human::Document(body, args.saveAs.empty() ? model : args.saveAs, model,
+                                  human::loadBodyJointShapes(body, model)),
+                  options, keys, edit);
   return kOk;
 }
 

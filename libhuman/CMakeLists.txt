@@ -9,6 +9,7 @@ add_library(human_core
   src/bvh.cpp
   src/c_api.cpp
   src/digitized.cpp
+  src/document.cpp
   src/json.cpp
   src/io.cpp
   src/mesh.cpp

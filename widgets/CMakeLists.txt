@@ -19,9 +19,16 @@ add_library(human_widgets
   src/hud.cpp
   src/key_bindings.cpp
   src/modeller.cpp
+  src/modeller_actions.cpp
+  src/modeller_menu.cpp
   src/modeller_scene.cpp
   src/modeller_window.cpp
+  src/commands.cpp
+  src/help_text.cpp
+  src/mode_handlers.cpp
   src/modes.cpp
+  src/navigation.cpp
+  src/status_text.cpp
   src/frame_renderer.cpp
   src/grid.cpp
   src/image_compare.cpp
@@ -40,10 +47,17 @@ add_library(human_widgets
   src/scene_picker.cpp
   src/x_pointer.cpp
 )
-target_include_directories(human_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# include/ holds the faces without VTK types (what app/ sees); src/ the VTK classes.
+target_include_directories(human_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(human_widgets PUBLIC human_core ${VTK_LIBRARIES})
 # The modeller: a key file in JSON; X11 to send the pointer back to the picked point.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(X11 REQUIRED)
 target_link_libraries(human_widgets PRIVATE nlohmann_json::nlohmann_json X11::X11)
 vtk_module_autoinit(TARGETS human_widgets MODULES ${VTK_LIBRARIES})
+
+# The VTK classes behind the public faces, for the tests and benchmarks that drive them.
+add_library(human_widgets_private INTERFACE)
+target_include_directories(human_widgets_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(human_widgets_private INTERFACE human_widgets)

@@ -18,7 +18,7 @@
 #include "human/widgets/png_output.h"
 #include "human/widgets/polydata.h"
 #include "human/widgets/surface.h"
-#include "human/widgets/view_layout.h"
+#include "view_layout.h"
 
 int main(int argc, char** argv) {
   int w = 0, h = 0, frames = 0;

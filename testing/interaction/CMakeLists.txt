@@ -9,7 +9,7 @@ add_library(human_interaction_harness STATIC harness.cpp scenarios.cpp
                                              ${PROJECT_SOURCE_DIR}/app/private_x_server.cpp)
 target_include_directories(human_interaction_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                             ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(human_interaction_harness PUBLIC human_widgets GTest::gtest)
+target_link_libraries(human_interaction_harness PUBLIC human_widgets_private GTest::gtest)
 target_compile_definitions(human_interaction_harness PUBLIC
   HUMAN_DATA_DIR="${HUMAN_DATA_DIR}"
   HUMAN_INTERACTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -49,7 +49,7 @@ Stats stats(std::vector<double> v) {
 // With `furniture` false, the layout's labels and text strips are hidden as well.
 double emptyFrame(hw::ModellerWindow& w, bool furniture = true) {
   std::vector<std::pair<vtkProp*, int>> hidden;
-  vtkRendererCollection* rs = w.window()->GetRenderers();
+  vtkRendererCollection* rs = w.parts().window->GetRenderers();
   rs->InitTraversal();
   while (vtkRenderer* r = rs->GetNextItem()) {
     vtkPropCollection* props = r->GetViewProps();
@@ -62,7 +62,7 @@ double emptyFrame(hw::ModellerWindow& w, bool furniture = true) {
     }
   }
   const auto t0 = Clock::now();
-  w.window()->Render();
+  w.parts().window->Render();
   const double t = seconds(t0);
   // A prop shown in several renderers was recorded once visible, then hidden: restore backwards.
   for (auto it = hidden.rbegin(); it != hidden.rend(); ++it) it->first->SetVisibility(it->second);
@@ -75,7 +75,7 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
            std::vector<double>& floor, std::vector<double>& t) {
   hw::Modeller& m = w.modeller();
   human::testing::Places at(m);
-  human::testing::EventScript e(w.interactor());
+  human::testing::EventScript e(w.parts().interactor);
   const Eigen::Vector2i p = at.findSegment(hw::View::Front, segment);
   e.move(p.x(), p.y());
   e.press(hw::Button::Left);
@@ -109,11 +109,11 @@ int main(int argc, char** argv) {
   hw::ModellerOptions options;
   options.slotDirectory = "/nonexistent";
   options.samples = samples;
-  options.shapeHook = human::jointShapesHook(human::testing::defaultJointShapes());
-  hw::ModellerWindow w(human::testing::defaultFigure(), options, hw::KeyBindings::defaults(), width,
-                       height, false);
+  hw::ModellerWindow w(human::Document(human::testing::defaultFigure(), "", "",
+                                       human::testing::defaultJointShapes()),
+                       options, hw::KeyBindings::defaults(), width, height, false);
   hw::Modeller& m = w.modeller();
-  for (int k = 0; k < 5; ++k) w.window()->Render();  // warm up (shader compilation)
+  for (int k = 0; k < 5; ++k) w.parts().window->Render();  // warm up (shader compilation)
 
   std::printf("human_edit_bench: %dx%d, default figure, %d frames each, samples %d\n", width,
               height, frames, options.samples);
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
       bare.push_back(emptyFrame(w, false));
       floor.push_back(emptyFrame(w));
       const auto t0 = Clock::now();
-      w.window()->Render();
+      w.parts().window->Render();
       still.push_back(seconds(t0));
     }
     row("no props at all (backgrounds only)", stats(bare));

@@ -45,9 +45,9 @@ std::unique_ptr<hw::ModellerWindow> openModeller(const human::Body& body, int wi
   ensureXServer();
   hw::ModellerOptions options;
   options.slotDirectory = slotDirectory;
-  options.shapeHook = human::jointShapesHook(defaultJointShapes());
-  return std::make_unique<hw::ModellerWindow>(body, options, hw::KeyBindings::defaults(), width,
-                                              height, true);
+  return std::make_unique<hw::ModellerWindow>(human::Document(body, "", "", defaultJointShapes()),
+                                              options, hw::KeyBindings::defaults(), width, height,
+                                              true);
 }
 
 void EventScript::send(unsigned long event, int keycode, const char* keysym) {

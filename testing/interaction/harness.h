@@ -11,6 +11,7 @@
 #include "human/body.h"
 #include "human/shapes.h"
 #include "human/widgets/modeller_window.h"
+#include "modeller_window_parts.h"
 
 namespace human::testing {
 

@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "human/widgets/commands.h"
 #include "human/widgets/modes.h"
 
 namespace hw = human::widgets;

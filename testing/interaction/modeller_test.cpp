@@ -48,7 +48,7 @@ class Replay : public ::testing::Test {
     w_->play(ht::logPath(log), true);
   }
   ht::EventScript script() {
-    ht::EventScript e(w_->interactor());
+    ht::EventScript e(w_->parts().interactor);
     return e;
   }
   // Releases the left button where the pointer is.
@@ -472,7 +472,7 @@ TEST_F(Replay, AfterViewingThePointerGoesBackToThePickedPoint) {
   e.release(Button::Left);
   // Thesis 6.1: the pointer returns to the picked point, where it now is on the screen.
   const Eigen::Vector2i now = ht::onScreen(m(), View::Front, m().scene().anchor(m().selection()));
-  const int* pos = w_->interactor()->GetEventPosition();
+  const int* pos = w_->parts().interactor->GetEventPosition();
   EXPECT_EQ(Eigen::Vector2i(pos[0], pos[1]), now);
   EXPECT_NE(now, p) << "the view moved, and the point with it";
 }
@@ -489,7 +489,7 @@ TEST_F(Replay, TheCursorIsAnHourglassWhileBusyAndABoxWhileAttached) {
     auto* c = static_cast<Context*>(data);
     c->shapes->push_back(c->m->cursorShape());
   });
-  w_->window()->AddObserver(vtkCommand::StartEvent, onRender);
+  w_->parts().window->AddObserver(vtkCommand::StartEvent, onRender);
   ht::Places at(m());
   ht::EventScript e = script();
   const Eigen::Vector2i p = at.findRing(View::Global, "right_upper_arm", 2);
@@ -506,18 +506,19 @@ TEST_F(Replay, TheCursorIsAnHourglassWhileBusyAndABoxWhileAttached) {
   EXPECT_EQ(m().cursorShape(), hw::CursorGlyph::Shape::Box);
   e.key("Escape");
   EXPECT_EQ(m().mode(), Mode::Pick);
-  w_->window()->RemoveObserver(onRender);
+  w_->parts().window->RemoveObserver(onRender);
 }
 
 TEST(Modeller, SavesAtomicallyAndAsksBeforeQuittingWithUnsavedChanges) {
   const std::string dir = ht::scratchDirectory("Modeller.Saves");
   hw::ModellerOptions options;
   options.slotDirectory = dir + "/slots";
-  options.modelPath = dir + "/edited.json";
-  options.sourcePath = std::string(HUMAN_DATA_DIR) + "/default.json";
+  const std::string modelPath = dir + "/edited.json";
   ht::ensureXServer();
-  hw::ModellerWindow w(ht::defaultFigure(), options, hw::KeyBindings::defaults(), ht::kWidth,
-                       ht::kHeight, true);
+  hw::ModellerWindow w(
+      human::Document(ht::defaultFigure(), modelPath, std::string(HUMAN_DATA_DIR) + "/default.json",
+                      ht::defaultJointShapes()),
+      options, hw::KeyBindings::defaults(), ht::kWidth, ht::kHeight, true);
   hw::Modeller& m = w.modeller();
   m.setRenderEnabled(false);
   const int forearm = m.editor().body().find("right_forearm");
@@ -526,12 +527,12 @@ TEST(Modeller, SavesAtomicallyAndAsksBeforeQuittingWithUnsavedChanges) {
   m.execute("app.quit", 10, 10);
   EXPECT_FALSE(m.quitRequested()) << "the first quit asks";
   EXPECT_NE(m.message().find("unsaved"), std::string::npos) << m.message();
-  ht::EventScript e(w.interactor());
+  ht::EventScript e(w.parts().interactor);
   e.key("s", true);  // ctrl+s
   EXPECT_FALSE(m.unsavedChanges());
-  const human::Body saved = human::loadBody(options.modelPath);
+  const human::Body saved = human::loadBody(modelPath);
   EXPECT_EQ(saved.segment(forearm).pose.x(), -0.5);
-  EXPECT_EQ(human::loadBodyJointShapes(saved, options.modelPath).size(), 4u)
+  EXPECT_EQ(human::loadBodyJointShapes(saved, modelPath).size(), 4u)
       << "the copy elsewhere still finds the knees' and elbows' standard shapes";
   m.execute("app.quit", 10, 10);
   EXPECT_TRUE(m.quitRequested()) << "nothing unsaved: quit at once";

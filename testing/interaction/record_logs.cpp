@@ -25,13 +25,13 @@ int main(int argc, char** argv) {
     const std::string slots = out + "/slots";
     auto w = openModeller(defaultFigure(), kWidth, kHeight, slots);
     vtkNew<vtkInteractorEventRecorder> recorder;
-    recorder->SetInteractor(w->interactor());
+    recorder->SetInteractor(w->parts().interactor);
     const std::string log = out + "/" + s.name + ".log";
     recorder->SetFileName(log.c_str());
     recorder->On();
     recorder->Record();
     w->modeller().setRenderEnabled(false);
-    EventScript e(w->interactor());
+    EventScript e(w->parts().interactor);
     s.run(w->modeller(), e);
     recorder->Stop();
     recorder->Off();

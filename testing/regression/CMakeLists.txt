@@ -17,7 +17,7 @@ vtk_module_autoinit(TARGETS human_image_compare
 # Unit checks of the widgets that need no X server (nothing is rendered).
 find_package(GTest REQUIRED)
 add_executable(human_widgets_tests widgets_test.cpp)
-target_link_libraries(human_widgets_tests PRIVATE human_widgets GTest::gtest GTest::gtest_main)
+target_link_libraries(human_widgets_tests PRIVATE human_widgets_private GTest::gtest GTest::gtest_main)
 target_compile_definitions(human_widgets_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
 include(GoogleTest)
 gtest_discover_tests(human_widgets_tests DISCOVERY_TIMEOUT 60

@@ -62,4 +62,4 @@ set_tests_properties(export_formats_and_bvh_range render_frames_out_of_range_exi
 
 # The plain-VTK floor that testing/bench/render_bench.sh sets beside `human render`.
 add_executable(human_render_floor ${here}/../bench/render_floor.cpp)
-target_link_libraries(human_render_floor PRIVATE human_widgets)
+target_link_libraries(human_render_floor PRIVATE human_widgets_private)

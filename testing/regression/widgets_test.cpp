@@ -20,7 +20,7 @@
 #include "human/widgets/polydata.h"
 #include "human/widgets/skeleton.h"
 #include "human/widgets/view.h"
-#include "human/widgets/view_layout.h"
+#include "view_layout.h"
 
 namespace hw = human::widgets;
 using hw::View;

@@ -1,4 +1,4 @@
-#include "human/widgets/hud.h"
+#include "hud.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "human/widgets/modes.h"
+#include "human/widgets/commands.h"
 
 namespace human::widgets {
 namespace {
@@ -20,38 +20,9 @@ std::string lower(std::string s) {
 
 KeyBindings KeyBindings::defaults() {
   KeyBindings k;
-  const std::pair<const char*, const char*> table[] = {
-      {"v", "mode.change-view"},
-      {"o", "mode.move-object"},
-      {"h", "mode.help"},
-      {"f1", "mode.help"},
-      {"j", "mode.move-joint"},
-      {"p", "mode.posture-io"},
-      {"d", "mode.drag-point"},
-      {"c", "mode.change-segment"},
-      {"t", "mode.move-ring"},
-      {"r", "mode.change-ring"},
-      {"k", "mode.shape-io"},
-      {"return", "mode.end"},
-      {"escape", "mode.cancel"},
-      {"ctrl+z", "edit.undo"},
-      {"ctrl+y", "edit.redo"},
-      {"ctrl+shift+z", "edit.redo"},
-      {"i", "edit.insert-ring"},
-      {"delete", "edit.delete-ring"},
-      {"m", "edit.mirror-posture"},
-      {"s", "view.surface"},
-      {"g", "view.grid"},
-      {"b", "view.hide-curve"},
-      {"shift+b", "view.show-curves"},
-      {"home", "view.reset"},
-      {"1", "view.layout-1"},
-      {"2", "view.layout-2"},
-      {"4", "view.layout-4"},
-      {"ctrl+s", "file.save"},
-      {"ctrl+q", "app.quit"},
-  };
-  for (const auto& [chord, command] : table) k.bind(chord, command);
+  for (const CommandInfo& c : commandTable()) {
+    for (const char* chord : c.keys) k.bind(chord, c.name);
+  }
   return k;
 }
 

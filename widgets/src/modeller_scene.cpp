@@ -1,4 +1,4 @@
-#include "human/widgets/modeller_scene.h"
+#include "modeller_scene.h"
 
 #include <vtkCamera.h>
 #include <vtkCellArray.h>

@@ -2,89 +2,95 @@
 
 #include <vtkNew.h>
 
-#include "human/editor.h"
-#include "human/io.h"
 #include "human/widgets/png_output.h"
-#include "human/widgets/vtkHumanModellerStyle.h"
+#include "modeller_window_parts.h"
 
 namespace human::widgets {
 
-ModellerWindow::ModellerWindow(human::Body body, ModellerOptions options, KeyBindings keys,
+ModellerWindow::ModellerWindow(human::Document document, ModellerOptions options, KeyBindings keys,
                                int width, int height, bool offscreen)
-    : offscreen_(offscreen) {
-  window_ = vtkSmartPointer<vtkRenderWindow>::New();
-  window_->SetSize(width, height);
-  window_->SetMultiSamples(0);  // the same pixels on every run
-  window_->SetWindowName("human edit");
-  if (offscreen) window_->SetOffScreenRendering(1);
-  modeller_ =
-      std::make_unique<Modeller>(window_, std::move(body), std::move(options), std::move(keys));
-  interactor_ = vtkSmartPointer<vtkRenderWindowInteractor>::New();
-  interactor_->SetRenderWindow(window_);
-  style_ = vtkSmartPointer<vtkHumanModellerStyle>::New();
-  style_->SetModeller(modeller_.get());
-  interactor_->SetInteractorStyle(style_);
-  if (!offscreen) interactor_->Initialize();
-  modeller_->setInteractor(interactor_, !offscreen);
+    : parts_(std::make_unique<Parts>()) {
+  Parts& p = *parts_;
+  p.offscreen = offscreen;
+  p.window = vtkSmartPointer<vtkRenderWindow>::New();
+  p.window->SetSize(width, height);
+  p.window->SetMultiSamples(0);  // the same pixels on every run
+  p.window->SetWindowName("human edit");
+  if (offscreen) p.window->SetOffScreenRendering(1);
+  p.modeller = std::make_unique<Modeller>(p.window, std::move(document), std::move(options),
+                                          std::move(keys));
+  p.interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
+  p.interactor->SetRenderWindow(p.window);
+  p.style = vtkSmartPointer<vtkHumanModellerStyle>::New();
+  p.style->SetModeller(p.modeller.get());
+  p.interactor->SetInteractorStyle(p.style);
+  if (!offscreen) p.interactor->Initialize();
+  p.modeller->setInteractor(p.interactor, !offscreen);
   // The first frame sets every renderer's aspect, which picking needs.
-  window_->Render();
+  p.window->Render();
 }
 
 ModellerWindow::~ModellerWindow() {
-  if (recorder_) {
-    recorder_->Stop();
-    recorder_->SetInteractor(nullptr);
+  Parts& p = *parts_;
+  if (p.recorder) {
+    p.recorder->Stop();
+    p.recorder->SetInteractor(nullptr);
   }
-  interactor_->SetInteractorStyle(nullptr);
-  style_->SetModeller(nullptr);
+  p.interactor->SetInteractorStyle(nullptr);
+  p.style->SetModeller(nullptr);
 }
 
+Modeller& ModellerWindow::modeller() { return *parts_->modeller; }
+
+human::Document& ModellerWindow::document() { return parts_->modeller->document(); }
+
 void ModellerWindow::play(const std::string& log, bool fromFile, bool renderEach) {
+  Parts& p = *parts_;
   vtkNew<vtkInteractorEventRecorder> player;
-  player->SetInteractor(interactor_);
+  player->SetInteractor(p.interactor);
   if (fromFile) {
     player->SetFileName(log.c_str());
   } else {
     player->ReadFromInputStringOn();
     player->SetInputString(log.c_str());
   }
-  modeller_->setRenderEnabled(renderEach);
+  p.modeller->setRenderEnabled(renderEach);
   player->Play();
   player->Stop();
   player->SetInteractor(nullptr);
-  modeller_->setRenderEnabled(true);
-  modeller_->render();
+  p.modeller->setRenderEnabled(true);
+  p.modeller->render();
 }
 
 void ModellerWindow::record(const std::string& path) {
-  recorder_ = vtkSmartPointer<vtkInteractorEventRecorder>::New();
-  recorder_->SetInteractor(interactor_);
-  recorder_->SetFileName(path.c_str());
-  recorder_->On();
-  recorder_->Record();
+  Parts& p = *parts_;
+  p.recorder = vtkSmartPointer<vtkInteractorEventRecorder>::New();
+  p.recorder->SetInteractor(p.interactor);
+  p.recorder->SetFileName(path.c_str());
+  p.recorder->On();
+  p.recorder->Record();
 }
 
 void ModellerWindow::run() {
-  if (offscreen_) return;
-  interactor_->Start();
+  if (parts_->offscreen) return;
+  parts_->interactor->Start();
 }
 
 void ModellerWindow::screenshot(const std::string& path) {
-  modeller_->render();
-  writePng(window_, path);
+  parts_->modeller->render();
+  writePng(parts_->window, path);
 }
 
-void runModeller(const human::Body& body, const ModellerOptions& modeller, const KeyBindings& keys,
+void runModeller(human::Document document, const ModellerOptions& modeller, const KeyBindings& keys,
                  const EditOptions& options) {
-  ModellerWindow w(body, modeller, keys, options.width, options.height, options.exitAfterPlay);
+  ModellerWindow w(std::move(document), modeller, keys, options.width, options.height,
+                   options.exitAfterPlay);
   if (!options.record.empty()) w.record(options.record);
   if (!options.play.empty()) w.play(options.play, true, !options.exitAfterPlay);
   if (!options.exitAfterPlay && !w.modeller().quitRequested()) w.run();
   if (!options.screenshot.empty()) w.screenshot(options.screenshot);
   if (options.exitAfterPlay && !options.saveModel.empty()) {
-    const std::string& from = modeller.sourcePath.empty() ? options.saveModel : modeller.sourcePath;
-    human::saveBody(human::relocatedModel(w.modeller().editor().body(), from, options.saveModel),
-                    options.saveModel);
+    w.document().saveCopy(options.saveModel);
   }
 }
 

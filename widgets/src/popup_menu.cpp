@@ -1,4 +1,4 @@
-#include "human/widgets/popup_menu.h"
+#include "popup_menu.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -10,7 +10,7 @@
 #include "human/widgets/polydata.h"
 #include "human/widgets/skeleton.h"
 #include "human/widgets/surface.h"
-#include "human/widgets/view_layout.h"
+#include "view_layout.h"
 
 namespace human::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "human/widgets/scene_picker.h"
+#include "scene_picker.h"
 
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -126,11 +126,6 @@ Hit nearestLine(vtkActor* actor, const Projection& project, const Eigen::Vector2
 
 ScenePicker::ScenePicker(ViewLayout& layout, ModellerScene& scene)
     : layout_(layout), scene_(scene) {}
-
-void ScenePicker::setTolerances(double points, double lines) {
-  pointTolerance_ = points;
-  lineTolerance_ = lines;
-}
 
 Selection ScenePicker::pick(View view, int x, int y, Eigen::Vector3d* where) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -1,4 +1,4 @@
-#include "human/widgets/view_layout.h"
+#include "view_layout.h"
 
 #include <vtkLightKit.h>
 #include <vtkNew.h>

@@ -1,9 +1,9 @@
-#include "human/widgets/vtkHumanModellerStyle.h"
+#include "vtkHumanModellerStyle.h"
 
 #include <vtkObjectFactory.h>
 #include <vtkRenderWindowInteractor.h>
 
-#include "human/widgets/modeller.h"
+#include "modeller.h"
 
 vtkStandardNewMacro(vtkHumanModellerStyle);
 

@@ -1,37 +1,44 @@
-// A window with the modeller in it: the render window, its interactor with
-// vtkHumanModellerStyle, and the recorder that records and replays event logs
-// (vtkInteractorEventRecorder). Used by `human edit`, the tests and the benchmark.
+// A window with the modeller in it (the render window, its interactor with the modeller's
+// interactor style, and the recorder that records and replays event logs), behind a face with
+// no VTK type: `human edit`, the tests and the benchmark open the modeller through it.
 #pragma once
-
-#include <vtkInteractorEventRecorder.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderWindowInteractor.h>
-#include <vtkSmartPointer.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "human/body.h"
+#include "human/document.h"
 #include "human/widgets/key_bindings.h"
-#include "human/widgets/modeller.h"
-
-class vtkHumanModellerStyle;
+#include "human/widgets/view.h"
 
 namespace human::widgets {
 
+class Modeller;
+
+enum class Button { Left, Middle, Right };
+
+struct ModellerOptions {
+  std::string slotDirectory;      ///< the numbered POSTURE I/O and SHAPE I/O files
+  double menuDwellSeconds = 0.4;  ///< how long the button is held on an item to choose it
+  int samples = 9;                ///< surface samples per patch edge
+  /// While dragging, the views that keep the shaded surface; the others show the grid.
+  std::vector<View> dragSurfaceViews{View::Global};
+};
+
 class ModellerWindow {
  public:
-  /// Opens the modeller at width x height. An offscreen window is never mapped (tests, batch
-  /// replays); an onscreen one is mapped and gets the system cursor. Renders the first frame.
-  ModellerWindow(human::Body body, ModellerOptions options, KeyBindings keys, int width, int height,
-                 bool offscreen);
+  /// Opens the modeller on `document` at width x height. An offscreen window is never mapped
+  /// (tests, batch replays); an onscreen one is mapped and gets the system cursor. Renders the
+  /// first frame.
+  ModellerWindow(human::Document document, ModellerOptions options, KeyBindings keys, int width,
+                 int height, bool offscreen);
   ~ModellerWindow();
   ModellerWindow(const ModellerWindow&) = delete;
   ModellerWindow& operator=(const ModellerWindow&) = delete;
 
-  Modeller& modeller() { return *modeller_; }
-  vtkRenderWindow* window() { return window_; }
-  vtkRenderWindowInteractor* interactor() { return interactor_; }
+  Modeller& modeller();
+  /// The model being edited.
+  human::Document& document();
 
   /// Replays a vtkInteractorEventRecorder log, from a file or from the text itself. Frames are
   /// rendered only when `renderEach` is true (a replay then costs what the user would wait).
@@ -43,13 +50,12 @@ class ModellerWindow {
   /// Renders and writes the window as a PNG (atomically).
   void screenshot(const std::string& path);
 
+  /// The VTK objects behind this face (modeller_window_parts.h).
+  struct Parts;
+  Parts& parts() { return *parts_; }
+
  private:
-  vtkSmartPointer<vtkRenderWindow> window_;
-  vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
-  vtkSmartPointer<vtkHumanModellerStyle> style_;
-  vtkSmartPointer<vtkInteractorEventRecorder> recorder_;
-  std::unique_ptr<Modeller> modeller_;
-  bool offscreen_;
+  std::unique_ptr<Parts> parts_;
 };
 
 /// What `human edit` was asked to do.
@@ -62,9 +68,9 @@ struct EditOptions {
   std::string saveModel;       ///< with exitAfterPlay: save the edited model here
 };
 
-/// Opens the modeller on `body` and runs it; returns when the user quits (or, with
+/// Opens the modeller on `document` and runs it; returns when the user quits (or, with
 /// exitAfterPlay, after the replay). Needs an X server (DISPLAY).
-void runModeller(const human::Body& body, const ModellerOptions& modeller, const KeyBindings& keys,
+void runModeller(human::Document document, const ModellerOptions& modeller, const KeyBindings& keys,
                  const EditOptions& options);
 
 }  // namespace human::widgets

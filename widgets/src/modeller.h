@@ -1,7 +1,9 @@
-// The interactive modeller of thesis chapter 3 and 5.2: the modes, the pop-up menus, picking,
-// the information and button-help strips, cursor feedback. Input arrives as calls from the
-// interactor style (vtkHumanModellerStyle); every change of the body goes through
-// human::Editor as an undoable command.
+// The interactive modeller of thesis chapter 3 and 5.2: it routes input to the pop-up menu and
+// to the mode in force, and keeps the strips and the cursor up to date. What the modes do is in
+// the mode table (modes.cpp, mode_handlers.cpp), the commands in the command table
+// (commands.cpp), the cameras in Navigation, the strips' text in status_text.cpp, and the
+// model, its file and its slots in human::Document. Input arrives from vtkHumanModellerStyle;
+// every change of the body goes through the document's Editor as an undoable command.
 #pragma once
 
 #include <vtkRenderWindow.h>
@@ -13,34 +15,24 @@
 #include <optional>
 #include <string>
 
-#include "human/editor.h"
-#include "human/widgets/hud.h"
+#include "hud.h"
+#include "human/document.h"
 #include "human/widgets/key_bindings.h"
-#include "human/widgets/modeller_scene.h"
+#include "human/widgets/modeller_window.h"
 #include "human/widgets/modes.h"
-#include "human/widgets/popup_menu.h"
-#include "human/widgets/scene_picker.h"
-#include "human/widgets/view_layout.h"
+#include "modeller_scene.h"
+#include "navigation.h"
+#include "popup_menu.h"
+#include "scene_picker.h"
+#include "view_layout.h"
 
 namespace human::widgets {
 
-enum class Button { Left, Middle, Right };
-
-struct ModellerOptions {
-  std::string modelPath;   ///< where file.save writes ("" refuses to save)
-  std::string sourcePath;  ///< the file the model was read from (its references are relative to it)
-  std::string slotDirectory;      ///< the numbered POSTURE I/O and SHAPE I/O files
-  double menuDwellSeconds = 0.4;  ///< how long the button is held on an item to choose it
-  int samples = 9;                ///< surface samples per patch edge
-  /// While dragging, the views that keep the shaded surface; the others show the grid.
-  std::vector<View> dragSurfaceViews{View::Global};
-  human::Editor::ShapeHook shapeHook;  ///< SHAPE(orientation) after a joint turns (issue 3)
-};
-
 class Modeller {
  public:
-  /// Builds the four-view screen in `window` for `body`. Nothing is rendered yet.
-  Modeller(vtkRenderWindow* window, human::Body body, ModellerOptions options, KeyBindings keys);
+  /// Builds the four-view screen in `window` for the document. Nothing is rendered yet.
+  Modeller(vtkRenderWindow* window, human::Document document, ModellerOptions options,
+           KeyBindings keys);
   ~Modeller();
   Modeller(const Modeller&) = delete;
   Modeller& operator=(const Modeller&) = delete;
@@ -63,41 +55,73 @@ class Modeller {
   bool execute(const std::string& command, int x, int y);
 
   // --- state ----------------------------------------------------------------------------
-  human::Editor& editor() { return editor_; }
-  const human::Editor& editor() const { return editor_; }
+  human::Document& document() { return doc_; }
+  const human::Document& document() const { return doc_; }
+  human::Editor& editor() { return doc_.editor(); }
+  const human::Editor& editor() const { return doc_.editor(); }
   Mode mode() const { return mode_; }
   const Selection& selection() const { return selection_; }
   const PopupMenu& menu() const { return *menu_; }
   ModellerScene& scene() { return *scene_; }
   ViewLayout& layout() { return *layout_; }
   ScenePicker& picker() { return *picker_; }
+  Navigation& navigation() { return nav_; }
   const KeyBindings& keys() const { return keys_; }
+  /// The information strip and the button-help strip as last shown.
   const std::string& infoText() const { return info_; }
-  const std::string& buttonText() const { return buttons_; }
+  const std::string& buttonStrip() const { return buttons_; }
   const std::string& message() const { return message_; }
   CursorGlyph::Shape cursorShape() const { return glyph_->shape(); }
   bool helpShown() const { return help_->visible(); }
-  bool mirrorPosture() const { return editor_.mirrorPosture(); }
+  bool mirrorPosture() const { return editor().mirrorPosture(); }
   int currentSlot() const { return slot_; }
   bool quitRequested() const { return quit_; }
-  bool unsavedChanges() const { return editor_.revision() != savedRevision_; }
+  bool unsavedChanges() const { return doc_.unsavedChanges(); }
   /// The text of the HELP screen: every mode, button and key.
   std::string helpScreenText() const;
 
-  /// The view whose viewport holds display position (x, y), if any.
-  std::optional<View> viewAt(int x, int y) const;
-  /// Display position of a world point in a view.
-  Eigen::Vector2d toDisplay(View view, const Eigen::Vector3d& p) const;
+  std::optional<View> viewAt(int x, int y) const { return nav_.viewAt(x, y); }
+  Eigen::Vector2d toDisplay(View view, const Eigen::Vector3d& p) const {
+    return nav_.toDisplay(view, p);
+  }
 
   /// With rendering off (replays, tests) render() only notes that a frame is due.
   void setRenderEnabled(bool on) { renderEnabled_ = on; }
   void render();
-  /// Time the last render() took, seconds.
-  double lastFrameSeconds() const { return frameSeconds_; }
+
+  // --- what the mode and command tables act on ------------------------------------------
+  /// The view the mode works in, the pointer's last position, MOVE OBJECT's pivot.
+  View activeView() const { return activeView_; }
+  int lastX() const { return lastX_; }
+  int lastY() const { return lastY_; }
+  Eigen::Vector3d& pivot() { return pivot_; }
+  /// Zooms a view and updates what depends on the cameras.
+  void zoom(View view, double factor);
+  /// After a camera moved: clipping ranges and the front/back colours.
+  void afterCamera();
+  void fitViews();
+  /// The I/O modes: shows the HELP screen, the slot under the pointer, slot load and save.
+  void showHelp();
+  void openSlots(int x);
+  void chooseSlotAtPointer();
+  void loadSlot();
+  void saveSlot();
+  /// Enters a mode (or, when it is the mode in force, ends it) as its key does.
+  void toggleMode(Mode mode, int x, int y);
+  /// Ends the mode in force, keeping (commit) or taking back its change; in PICK, a cancel
+  /// unpicks.
+  void endMode(bool commit);
+  void undo(bool redo);
+  bool insertRing();
+  bool deleteRing();
+  bool hideCurve();
+  void unpick();
+  void setLayout(int views);
+  void save();
+  void quit();
+  void say(std::string message) { message_ = std::move(message); }
 
  private:
-  enum Action { kInsertRing = 1, kDeleteRing, kHideCurve, kUnpick, kModeBase = 100 };
-
   void openMenu(int x, int y);
   void choose(int item);
   bool enterMode(Mode mode, bool fromKey, int x, int y);
@@ -106,33 +130,33 @@ class Modeller {
   void third(int sign);
   bool perform(int action);
   void select(const Selection& s, View view);
-  void unpick();
   void afterEdit();
-  void afterCamera();
   void updateStatus();
   void updateCursor();
   void startDwell();
   void stopDwell();
   void warpPointerToSelection();
-  void zoom(View view, double factor);
-  double pixelSize(View view, const Eigen::Vector3d& at) const;
-  void viewBasis(View view, Eigen::Vector3d& right, Eigen::Vector3d& up,
-                 Eigen::Vector3d& towardEye) const;
-  bool atBoundary(int x, int y) const;
   void refreshSlots();
-  void loadSlot();
-  void saveSlot();
-  void fitViews();
+  human::SlotKind slotKind() const;
+  // Shows the hourglass while `work` runs.
   template <class F>
-  void busy(F&& work);
+  void busy(F&& work) {
+    busy_ = true;
+    updateCursor();
+    render();
+    work();
+    busy_ = false;
+    updateCursor();
+  }
 
   vtkRenderWindow* window_;
   vtkRenderWindowInteractor* interactor_ = nullptr;
   bool live_ = false;
   ModellerOptions options_;
   KeyBindings keys_;
-  human::Editor editor_;
+  human::Document doc_;
   std::unique_ptr<ViewLayout> layout_;
+  Navigation nav_;
   vtkSmartPointer<vtkRenderer> hud_;
   std::unique_ptr<ModellerScene> scene_;
   std::unique_ptr<ScenePicker> picker_;
@@ -153,10 +177,9 @@ class Modeller {
   Eigen::Vector3d pivot_ = Eigen::Vector3d::Zero();  // MOVE OBJECT turns about it
   int slot_ = 0;
   std::vector<bool> slotReadable_;
-  uint64_t sceneRevision_ = 0, sceneTopology_ = 0, savedRevision_ = 0;
+  uint64_t sceneRevision_ = 0, sceneTopology_ = 0;
   bool quit_ = false, quitAsked_ = false;
   bool renderEnabled_ = true;
-  double frameSeconds_ = 0;
   std::string info_, buttons_, message_;
 };
 

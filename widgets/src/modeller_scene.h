@@ -16,21 +16,10 @@
 #include "human/body.h"
 #include "human/grid.h"
 #include "human/tessellate.h"
-#include "human/widgets/view_layout.h"
+#include "human/widgets/selection.h"
+#include "view_layout.h"
 
 namespace human::widgets {
-
-/// The object a pick found, or is selected: a segment, one of its rings, or a control point
-/// (segment, ring, point). A vertical curve is a segment with `point` set and no ring.
-struct Selection {
-  enum class Kind { None, Segment, Ring, Point, VerticalCurve };
-  Kind kind = Kind::None;
-  int segment = -1, ring = -1, point = -1;
-  bool empty() const { return kind == Kind::None; }
-  bool operator==(const Selection& o) const {
-    return kind == o.kind && segment == o.segment && ring == o.ring && point == o.point;
-  }
-};
 
 /// The actors of the modeller's four views, kept up to date with a body. The surface is made
 /// with Tessellator::update, so a posture change re-evaluates only what changed shape.

@@ -2,8 +2,8 @@
 // vertical curve under the cursor.
 #pragma once
 
-#include "human/widgets/modeller_scene.h"
-#include "human/widgets/view_layout.h"
+#include "modeller_scene.h"
+#include "view_layout.h"
 
 namespace human::widgets {
 
@@ -19,7 +19,6 @@ class ScenePicker {
   ScenePicker(ViewLayout& layout, ModellerScene& scene);
   /// What is under display position (x, y) in `view`, and its world position.
   Selection pick(View view, int x, int y, Eigen::Vector3d* where = nullptr);
-  void setTolerances(double points, double lines);
   /// Time the last pick() took, seconds.
   double lastSeconds() const { return seconds_; }
   /// A control point this near (pixels) wins over lines.
@@ -28,7 +27,7 @@ class ScenePicker {
  private:
   ViewLayout& layout_;
   ModellerScene& scene_;
-  double pointTolerance_ = 0.006, lineTolerance_ = 0.005;
+  const double pointTolerance_ = 0.006, lineTolerance_ = 0.005;
   double seconds_ = 0;
 };
 

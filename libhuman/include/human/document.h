@@ -1,0 +1,62 @@
+// A model being edited: the Editor, where the model's file lives (save writes there; its
+// standard-shape references are relative to the file it was read from), the joints' standard
+// shapes, and whether it has changed since it was last saved. The modeller, the C interface and
+// the tests all edit through one of these.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "human/editor.h"
+#include "human/shapes.h"
+#include "human/slots.h"
+
+namespace human {
+
+/// What a slot operation did, as a line for the status strip.
+struct SlotResult {
+  bool ok = false;
+  std::string message;  ///< "loaded posture-3.json", "slot 7 is empty (X): nothing to load"
+};
+
+class Document {
+ public:
+  /// `path`: where save() writes ("" refuses to save). `sourcePath`: the file the body was read
+  /// from, against which its standard-shape references resolve ("" means `path`). The joint
+  /// shapes become the editor's shape hook: after a joint turns, SHAPE(orientation) reshapes it.
+  explicit Document(Body body, std::string path = "", std::string sourcePath = "",
+                    std::vector<JointShapes> jointShapes = {});
+
+  Editor& editor() { return editor_; }
+  const Editor& editor() const { return editor_; }
+  const Body& body() const { return editor_.body(); }
+  const std::string& path() const { return path_; }
+  /// The file the model's references are relative to: sourcePath, or path when none was given.
+  const std::string& sourcePath() const { return source_.empty() ? path_ : source_; }
+  const std::vector<JointShapes>& jointShapes() const { return shapes_; }
+
+  /// True when the body changed since it was opened or last saved.
+  bool unsavedChanges() const { return editor_.revision() != savedRevision_; }
+  /// Saves atomically to path(); throws std::runtime_error (no path, or the write failed).
+  void save();
+  /// Saves a copy atomically to `path`, its standard-shape references relocated so that the
+  /// copy still finds them; path() and the unsaved-changes flag stay as they were.
+  void saveCopy(const std::string& path) const;
+
+  // --- POSTURE I/O and SHAPE I/O (thesis 3.4.4, 5.2): numbered files in a folder ------------
+  /// For each of `count` slots of a kind, whether its file can be read.
+  static std::vector<bool> readableSlots(const std::string& dir, SlotKind kind, int count);
+  /// Loads slot k: a posture for the whole figure, or a shape into the segments it names.
+  SlotResult loadSlot(const std::string& dir, SlotKind kind, int k);
+  /// Saves slot k atomically: the posture, or the shape at the joint of `segment` (its child).
+  SlotResult saveSlot(const std::string& dir, SlotKind kind, int k, int segment) const;
+
+ private:
+  Editor editor_;
+  std::string path_, source_;
+  std::vector<JointShapes> shapes_;
+  uint64_t savedRevision_ = 0;
+};
+
+}  // namespace human

@@ -1,0 +1,143 @@
+// The modeller's actions that the command table and the menus run: ring edits, undo, layouts,
+// the I/O slots, save and quit.
+#include "modeller.h"
+
+namespace human::widgets {
+
+bool Modeller::insertRing() {
+  using K = Selection::Kind;
+  const Selection s = selection_;
+  if (s.kind != K::Ring && s.kind != K::Point) {
+    message_ = "insert ring: pick a ring or a control point first";
+    return false;
+  }
+  busy([&] {
+    if (editor().insertRing(s.segment, s.ring)) {
+      message_ = "inserted a ring after ring " + std::to_string(s.ring);
+    } else {
+      message_ = "insert ring refused: " + editor().message();
+    }
+  });
+  afterEdit();
+  return true;
+}
+
+bool Modeller::deleteRing() {
+  using K = Selection::Kind;
+  const Selection s = selection_;
+  if (s.kind != K::Ring && s.kind != K::Point) {
+    message_ = "delete ring: pick a ring or a control point first";
+    return false;
+  }
+  busy([&] {
+    if (editor().deleteRing(s.segment, s.ring)) {
+      message_ = "deleted ring " + std::to_string(s.ring);
+      Selection seg;
+      seg.kind = K::Segment;
+      seg.segment = s.segment;
+      select(seg, pickView_);
+    } else {
+      message_ = "delete ring refused: " + editor().message();
+    }
+  });
+  afterEdit();
+  return true;
+}
+
+bool Modeller::hideCurve() {
+  using K = Selection::Kind;
+  const Selection& s = selection_;
+  if (s.kind != K::Ring && s.kind != K::Point && s.kind != K::VerticalCurve) {
+    message_ = "hide curve: pick a ring or a vertical curve first";
+    return false;
+  }
+  scene_->hideCurve(s);
+  message_ = "hid a curve (" + std::to_string(scene_->hiddenCurves()) +
+             " hidden; shift+b shows them again)";
+  afterEdit();
+  return true;
+}
+
+void Modeller::undo(bool redo) {
+  if (mode_ != Mode::Pick) finishMode(true);
+  const bool done = redo ? editor().redo() : editor().undo();
+  message_ = done ? (redo ? "redone" : "undone") : (redo ? "nothing to redo" : "nothing to undo");
+  afterEdit();
+}
+
+void Modeller::setLayout(int views) {
+  layout_->layout(views);
+  fitViews();
+}
+
+void Modeller::save() {
+  if (mode_ != Mode::Pick) finishMode(true);
+  if (doc_.path().empty()) {
+    message_ = "no file to save to";
+    return;
+  }
+  busy([&] {
+    try {
+      doc_.save();
+      message_ = "saved " + doc_.path();
+    } catch (const std::exception& e) {
+      message_ = std::string("not saved: ") + e.what();
+    }
+  });
+}
+
+void Modeller::quit() {
+  if (unsavedChanges() && !quitAsked_) {
+    quitAsked_ = true;
+    message_ = "unsaved changes: ctrl+s saves them, quit again to leave without saving";
+  } else {
+    quit_ = true;
+    if (interactor_) interactor_->TerminateApp();
+  }
+}
+
+// --- HELP and the I/O slots ----------------------------------------------------------------
+
+void Modeller::showHelp() {
+  const int* size = window_->GetSize();
+  help_->show(helpScreenText(), size[0], size[1]);
+}
+
+human::SlotKind Modeller::slotKind() const {
+  return mode_ == Mode::ShapeIO ? human::SlotKind::Shape : human::SlotKind::Posture;
+}
+
+void Modeller::refreshSlots() {
+  slotReadable_ =
+      human::Document::readableSlots(options_.slotDirectory, slotKind(), SlotBar::kSlots);
+}
+
+void Modeller::openSlots(int x) {
+  refreshSlots();
+  slot_ = SlotBar::slotAt(x, window_->GetSize()[0]);
+}
+
+void Modeller::chooseSlotAtPointer() { slot_ = SlotBar::slotAt(lastX_, window_->GetSize()[0]); }
+
+void Modeller::loadSlot() {
+  const human::SlotKind kind = slotKind();
+  if (!human::slotReadable(human::slotPath(options_.slotDirectory, kind, slot_))) {
+    message_ = doc_.loadSlot(options_.slotDirectory, kind, slot_).message;
+    return;
+  }
+  busy([&] { message_ = doc_.loadSlot(options_.slotDirectory, kind, slot_).message; });
+}
+
+void Modeller::saveSlot() {
+  const human::SlotKind kind = slotKind();
+  if (kind == human::SlotKind::Shape && selection_.segment < 0) {
+    message_ = doc_.saveSlot(options_.slotDirectory, kind, slot_, selection_.segment).message;
+    return;
+  }
+  busy([&] {
+    message_ = doc_.saveSlot(options_.slotDirectory, kind, slot_, selection_.segment).message;
+    refreshSlots();
+  });
+}
+
+}  // namespace human::widgets

@@ -1,0 +1,109 @@
+#include "navigation.h"
+
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkNew.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace human::widgets {
+namespace {
+
+constexpr double kOrbitPerPixel = 0.4;  // degrees, CHANGE VIEW in GLOBAL
+constexpr int kBoundaryPixels = 10;     // "at any boundary" of table 3-1
+
+}  // namespace
+
+std::optional<View> Navigation::viewAt(int x, int y) const {
+  for (View v : layout_.views()) {
+    if (layout_.renderer(v)->IsInViewport(x, y)) return v;
+  }
+  return std::nullopt;
+}
+
+bool Navigation::atBoundary(int x, int y) const {
+  const std::optional<View> v = viewAt(x, y);
+  if (!v) return true;  // the strips and the gaps between the views
+  const int* size = layout_.window()->GetSize();
+  const double* vp = layout_.renderer(*v)->GetViewport();
+  const double x0 = vp[0] * size[0], x1 = vp[2] * size[0], y0 = vp[1] * size[1],
+               y1 = vp[3] * size[1];
+  return x - x0 < kBoundaryPixels || x1 - x < kBoundaryPixels || y - y0 < kBoundaryPixels ||
+         y1 - y < kBoundaryPixels;
+}
+
+Eigen::Vector2d Navigation::toDisplay(View view, const Eigen::Vector3d& p) const {
+  vtkNew<vtkCoordinate> c;
+  c->SetCoordinateSystemToWorld();
+  c->SetValue(p.x(), p.y(), p.z());
+  const double* d = c->GetComputedDoubleDisplayValue(layout_.renderer(view));
+  return Eigen::Vector2d(d[0], d[1]);
+}
+
+ViewBasis Navigation::basis(View view) const {
+  vtkCamera* cam = layout_.camera(view);
+  Eigen::Vector3d dop, vup;
+  cam->GetDirectionOfProjection(dop.data());
+  cam->GetViewUp(vup.data());
+  ViewBasis b;
+  b.right = dop.cross(vup).normalized();
+  b.up = b.right.cross(dop).normalized();
+  b.towardEye = -dop.normalized();
+  return b;
+}
+
+double Navigation::pixelSize(View view, const Eigen::Vector3d& at) const {
+  vtkRenderer* r = layout_.renderer(view);
+  const double* vp = r->GetViewport();
+  const double heightPx = std::max(1.0, (vp[3] - vp[1]) * layout_.window()->GetSize()[1]);
+  vtkCamera* cam = layout_.camera(view);
+  if (cam->GetParallelProjection()) return 2 * cam->GetParallelScale() / heightPx;
+  Eigen::Vector3d eye, dop;
+  cam->GetPosition(eye.data());
+  cam->GetDirectionOfProjection(dop.data());
+  const double depth = std::max((at - eye).dot(dop), 1e-3);
+  return 2 * depth * std::tan(cam->GetViewAngle() * (M_PI / 180) / 2) / heightPx;
+}
+
+void Navigation::zoom(View view, double factor) {
+  vtkCamera* cam = layout_.camera(view);
+  if (cam->GetParallelProjection()) {
+    cam->Zoom(factor);
+  } else {
+    cam->Dolly(factor);
+  }
+  resetClipping();
+}
+
+void Navigation::drag(View view, int dx, int dy) {
+  vtkCamera* cam = layout_.camera(view);
+  if (cam->GetParallelProjection()) {
+    const ViewBasis b = basis(view);
+    Eigen::Vector3d focal, eye;
+    cam->GetFocalPoint(focal.data());
+    cam->GetPosition(eye.data());
+    const Eigen::Vector3d shiftBy = -(b.right * dx + b.up * dy) * pixelSize(view, focal);
+    const Eigen::Vector3d f = focal + shiftBy, e = eye + shiftBy;
+    cam->SetFocalPoint(f.data());
+    cam->SetPosition(e.data());
+  } else {
+    cam->Azimuth(-dx * kOrbitPerPixel);
+    cam->Elevation(-dy * kOrbitPerPixel);
+    cam->OrthogonalizeViewUp();
+  }
+  resetClipping();
+}
+
+void Navigation::fit(const double bounds[6]) {
+  layout_.fitCameras(bounds);
+  resetClipping();
+}
+
+void Navigation::resetClipping() {
+  for (View v : {View::Front, View::Side, View::Top, View::Global}) {
+    layout_.renderer(v)->ResetCameraClippingRange();
+  }
+}
+
+}  // namespace human::widgets
