@@ -9,6 +9,7 @@ add_executable(human_unit_tests
   unit/bvh_test.cpp
   unit/c_api_test.cpp
   unit/digitized_test.cpp
+  unit/document_test.cpp
   unit/io_test.cpp
   unit/shapes_test.cpp
   unit/subdivision_test.cpp

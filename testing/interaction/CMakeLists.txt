@@ -27,6 +27,13 @@ include(GoogleTest)
 gtest_discover_tests(human_modeller_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS "interaction" TIMEOUT 300 ENVIRONMENT "DISPLAY=")
 
+# The strips, the HELP screen, the menus and the tables as pure functions: no X server.
+add_executable(human_modeller_text_tests status_text_test.cpp)
+target_link_libraries(human_modeller_text_tests PRIVATE human_widgets_private GTest::gtest_main)
+target_compile_definitions(human_modeller_text_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
+gtest_discover_tests(human_modeller_text_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "interaction" ENVIRONMENT "DISPLAY=")
+
 add_executable(human_edit_bench bench_edit.cpp)
 target_link_libraries(human_edit_bench PRIVATE human_interaction_harness)
 
