@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "human/document.h"
 #include "human/hdms.h"
 #include "human/io.h"
 #include "human/mesh_export.h"
@@ -26,9 +27,13 @@ struct TubeData {
   HumanTube tube{};
 };
 
+// The model is a Document: its edits go through the Editor (which keeps it valid, makes the
+// mirror images follow and reshapes the joints with their standard shapes), and saving
+// relocates the standard-shape references.
 struct State {
-  Body body;
-  std::vector<human::JointShapes> shapes;
+  explicit State(human::Document d) : doc(std::move(d)) {}
+  const Body& body() const { return doc.body(); }
+  human::Document doc;
   human::Tessellator tessellator{9};
   bool meshCurrent = false;
   std::map<int, TubeData> tubes;
@@ -56,7 +61,7 @@ bool haveModel() {
 
 bool validSegment(Jointid id) {
   if (!haveModel()) return false;
-  if (id < 0 || id >= g->body.size()) {
+  if (id < 0 || id >= g->body().size()) {
     gError = "no segment " + std::to_string(id);
     return false;
   }
@@ -75,7 +80,7 @@ bool ringOf(ringKey key, int& s, int& r) {
     return failWith("no ring " + std::to_string(key), false);
   s = static_cast<int>(key >> kBits);
   r = static_cast<int>(key & kMask);
-  if (s >= g->body.size() || r >= static_cast<int>(g->body.segment(s).rings.size())) {
+  if (s >= g->body().size() || r >= static_cast<int>(g->body().segment(s).rings.size())) {
     return failWith("no ring " + std::to_string(key), false);
   }
   return true;
@@ -89,17 +94,11 @@ bool pointOf(pointKey key, int& s, int& r, int& p) {
   s = static_cast<int>(key >> (2 * kBits));
   r = static_cast<int>((key >> kBits) & kMask);
   p = static_cast<int>(key & kMask);
-  if (s >= g->body.size() || r >= static_cast<int>(g->body.segment(s).rings.size()) ||
-      p >= static_cast<int>(g->body.segment(s).rings[r].points.size())) {
+  if (s >= g->body().size() || r >= static_cast<int>(g->body().segment(s).rings.size()) ||
+      p >= static_cast<int>(g->body().segment(s).rings[r].points.size())) {
     return failWith("no control point " + std::to_string(key), false);
   }
   return true;
-}
-
-// Re-shapes the joints with standard shapes after a posture change (thesis 4.3.3).
-void reshape() {
-  if (!g->shapes.empty()) human::applyJointShapes(g->body, g->shapes);
-  g->changed();
 }
 
 // Changes one ring through `edit`, keeping the model valid; the mirror images follow.
@@ -108,24 +107,17 @@ int editRing(ringKey key, F edit) {
   try {
     int s, r;
     if (!ringOf(key, s, r)) return -1;
-    human::Segment& seg = g->body.segment(s);
+    const human::Segment& seg = g->body().segment(s);
     if (seg.mirrorOf >= 0) {
-      return failWith("segment '" + seg.name + "' mirrors '" + g->body.segment(seg.mirrorOf).name +
-                          "'; change that one",
+      return failWith("segment '" + seg.name + "' mirrors '" +
+                          g->body().segment(seg.mirrorOf).name + "'; change that one",
                       -1);
     }
-    const human::Ring before = seg.rings[r];
-    if (!edit(seg.rings[r])) {
-      seg.rings[r] = before;
-      return -1;
+    std::vector<human::Ring> rings = seg.rings;
+    if (!edit(rings[r])) return -1;
+    if (!g->doc.editor().applyRings({{seg.name, std::move(rings)}})) {
+      return failWith(g->doc.editor().message(), -1);
     }
-    try {
-      g->body.validateRing(s, r);
-    } catch (const human::ModelError& e) {
-      seg.rings[r] = before;
-      return failWith(e.what(), -1);
-    }
-    g->body.syncMirrors();
     g->changed();
     gError.clear();
     return 0;
@@ -146,12 +138,12 @@ double ringValue(ringKey key, double human::Ring::*member, double unit) {
   int s, r;
   if (!ringOf(key, s, r)) return NAN;
   gError.clear();
-  return g->body.segment(s).rings[r].*member / unit;
+  return g->body().segment(s).rings[r].*member / unit;
 }
 
 Eigen::Vector3d pointWorld(int s, int r, int p) {
-  const auto world = g->body.worldTransforms();
-  return world[s] * g->body.segment(s).rings[r].point(p);
+  const auto world = g->body().worldTransforms();
+  return world[s] * g->body().segment(s).rings[r].point(p);
 }
 
 double pointCoord(pointKey key, int axis) {
@@ -173,7 +165,7 @@ int setPointCoord(pointKey key, int axis, double value) {
     if (ring.sx == 0 || ring.sy == 0) {
       return failWith("the ring is a pole (its scale is 0): its points cannot be placed", false);
     }
-    const Eigen::Affine3d toWorld = g->body.worldTransforms()[s] * ring.transform();
+    const Eigen::Affine3d toWorld = g->body().worldTransforms()[s] * ring.transform();
     Eigen::Vector3d target = toWorld * Eigen::Vector3d(ring.points[p].x(), ring.points[p].y(), 0);
     target[axis] = value;
     const Eigen::Vector3d local = toWorld.inverse() * target;  // its z is dropped: projected
@@ -183,7 +175,7 @@ int setPointCoord(pointKey key, int axis, double value) {
 }
 
 Eigen::Vector3d distalJoint(Jointid id) {
-  return g->body.worldTransforms()[id] * Eigen::Vector3d(0, 0, g->body.segment(id).length);
+  return g->body().worldTransforms()[id] * Eigen::Vector3d(0, 0, g->body().segment(id).length);
 }
 
 double jointCoord(Jointid id, int axis) {
@@ -209,13 +201,13 @@ int initHuman(const char* setup_file, const char* posture_file, const char* shap
                           "file itself as shape_file",
                       -1);
     }
-    auto s = std::make_unique<State>();
-    s->body = human::loadBody(setup_file);
-    s->shapes = human::loadBodyJointShapes(s->body, setup_file);
-    if (posture_file) human::applyPosture(s->body, human::loadPosture(posture_file));
-    if (!s->shapes.empty()) human::applyJointShapes(s->body, s->shapes);
-    s->body.validate();
-    g = std::move(s);
+    Body body = human::loadBody(setup_file);
+    std::vector<human::JointShapes> shapes = human::loadBodyJointShapes(body, setup_file);
+    if (posture_file) human::applyPosture(body, human::loadPosture(posture_file));
+    if (!shapes.empty()) human::applyJointShapes(body, shapes);
+    body.validate();
+    g = std::make_unique<State>(
+        human::Document(std::move(body), setup_file, setup_file, std::move(shapes)));
     gError.clear();
     return 0;
   } catch (const std::exception& e) {
@@ -236,7 +228,7 @@ int saveHuman(const char* model_file) {
   try {
     if (!haveModel()) return -1;
     if (!model_file) return failWith("saveHuman needs a file name", -1);
-    human::saveBody(g->body, model_file);
+    g->doc.saveCopy(model_file);  // the references to standard shapes follow the copy
     gError.clear();
     return 0;
   } catch (const std::exception& e) {
@@ -246,16 +238,16 @@ int saveHuman(const char* model_file) {
 
 Jointid firstJoint(void) {
   if (!haveModel()) return -1;
-  const auto order = g->body.preorder();
+  const auto order = g->body().preorder();
   gError.clear();
   return order.empty() ? -1 : order.front();
 }
 
 Jointid nextJoint(Jointid current, int branch) {
   if (!validSegment(current)) return -1;
-  const auto& children = g->body.segment(current).children;
+  const auto& children = g->body().segment(current).children;
   if (branch < 0 || branch >= static_cast<int>(children.size())) {
-    return failWith("segment '" + g->body.segment(current).name + "' has " +
+    return failWith("segment '" + g->body().segment(current).name + "' has " +
                         std::to_string(children.size()) + " children, no branch " +
                         std::to_string(branch),
                     -1);
@@ -267,12 +259,12 @@ Jointid nextJoint(Jointid current, int branch) {
 Jointid previousJoint(Jointid id) {
   if (!validSegment(id)) return -1;
   gError.clear();
-  return g->body.segment(id).parent;
+  return g->body().segment(id).parent;
 }
 
 Jointid findJoint(const char* name) {
   if (!haveModel()) return -1;
-  const int i = name ? g->body.find(name) : -1;
+  const int i = name ? g->body().find(name) : -1;
   if (i < 0) return failWith(std::string("no segment named '") + (name ? name : "") + "'", -1);
   gError.clear();
   return i;
@@ -281,25 +273,25 @@ Jointid findJoint(const char* name) {
 const char* getJointName(Jointid id) {
   if (!validSegment(id)) return nullptr;
   gError.clear();
-  return g->body.segment(id).name.c_str();
+  return g->body().segment(id).name.c_str();
 }
 
-int getJointCount(void) { return g ? g->body.size() : 0; }
+int getJointCount(void) { return g ? g->body().size() : 0; }
 
 Angle getRotateX(Jointid id) {
   if (!validSegment(id)) return NAN;
   gError.clear();
-  return g->body.segment(id).pose.x() / kDeg;
+  return g->body().segment(id).pose.x() / kDeg;
 }
 Angle getRotateY(Jointid id) {
   if (!validSegment(id)) return NAN;
   gError.clear();
-  return g->body.segment(id).pose.y() / kDeg;
+  return g->body().segment(id).pose.y() / kDeg;
 }
 Angle getRotateZ(Jointid id) {
   if (!validSegment(id)) return NAN;
   gError.clear();
-  return g->body.segment(id).pose.z() / kDeg;
+  return g->body().segment(id).pose.z() / kDeg;
 }
 
 Coord getJointX(Jointid id) { return jointCoord(id, 0); }
@@ -312,16 +304,11 @@ int setRotation(Jointid id, Angle rx, Angle ry) {
     if (!std::isfinite(rx) || !std::isfinite(ry)) {
       return failWith("the angles must be finite numbers", -1);
     }
-    const Eigen::Vector3d before = g->body.segment(id).pose;
+    human::Editor& editor = g->doc.editor();
     const human::ClampReport rep =
-        g->body.setPose(id, Eigen::Vector3d(rx * kDeg, ry * kDeg, before.z()));
-    try {
-      reshape();
-    } catch (const std::exception& e) {
-      g->body.segment(id).pose = before;
-      reshape();
-      return failWith(e.what(), -1);
-    }
+        editor.setPose(id, Eigen::Vector3d(rx * kDeg, ry * kDeg, g->body().segment(id).pose.z()));
+    g->changed();
+    if (!editor.message().empty()) return failWith(editor.message(), -1);
     gError.clear();
     return rep.clamped() ? 1 : 0;
   } catch (const std::exception& e) {
@@ -331,8 +318,8 @@ int setRotation(Jointid id, Angle rx, Angle ry) {
 
 ringKey firstRing(Jointid id) {
   if (!validSegment(id)) return -1;
-  if (g->body.segment(id).rings.empty()) {
-    return failWith("segment '" + g->body.segment(id).name + "' has no rings", -1);
+  if (g->body().segment(id).rings.empty()) {
+    return failWith("segment '" + g->body().segment(id).name + "' has no rings", -1);
   }
   gError.clear();
   return ringKeyOf(id, 0);
@@ -341,7 +328,7 @@ ringKey firstRing(Jointid id) {
 ringKey nextRing(ringKey id) {
   int s, r;
   if (!ringOf(id, s, r)) return -1;
-  if (r + 1 >= static_cast<int>(g->body.segment(s).rings.size())) {
+  if (r + 1 >= static_cast<int>(g->body().segment(s).rings.size())) {
     return failWith("the last ring of its segment", -1);
   }
   gError.clear();
@@ -378,7 +365,7 @@ pointKey firstPoint(ringKey id) {
 pointKey nextPoint(pointKey id) {
   int s, r, p;
   if (!pointOf(id, s, r, p)) return -1;
-  if (p + 1 >= static_cast<int>(g->body.segment(s).rings[r].points.size())) {
+  if (p + 1 >= static_cast<int>(g->body().segment(s).rings[r].points.size())) {
     return failWith("the last point of its ring", -1);
   }
   gError.clear();
@@ -409,7 +396,7 @@ Object getTube(Jointid id) {
       return &found->second.tube;
     }
     const human::Mesh& mesh =
-        g->meshCurrent ? g->tessellator.mesh() : g->tessellator.update(g->body);
+        g->meshCurrent ? g->tessellator.mesh() : g->tessellator.update(g->body());
     g->meshCurrent = true;
     const std::vector<int> seg = human::triangleSegments(mesh);
     TubeData& t = g->tubes[id];

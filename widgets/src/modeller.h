@@ -138,6 +138,8 @@ class Modeller {
   void warpPointerToSelection();
   void refreshSlots();
   human::SlotKind slotKind() const;
+  // True when a ring or a control point is picked; else says what `action` needs.
+  bool ringPicked(const char* action);
   // Shows the hourglass while `work` runs.
   template <class F>
   void busy(F&& work) {

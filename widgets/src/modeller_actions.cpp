@@ -4,13 +4,17 @@
 
 namespace human::widgets {
 
-bool Modeller::insertRing() {
-  using K = Selection::Kind;
-  const Selection s = selection_;
-  if (s.kind != K::Ring && s.kind != K::Point) {
-    message_ = "insert ring: pick a ring or a control point first";
-    return false;
+bool Modeller::ringPicked(const char* action) {
+  if (selection_.kind == Selection::Kind::Ring || selection_.kind == Selection::Kind::Point) {
+    return true;
   }
+  message_ = std::string(action) + ": pick a ring or a control point first";
+  return false;
+}
+
+bool Modeller::insertRing() {
+  const Selection s = selection_;
+  if (!ringPicked("insert ring")) return false;
   busy([&] {
     if (editor().insertRing(s.segment, s.ring)) {
       message_ = "inserted a ring after ring " + std::to_string(s.ring);
@@ -23,17 +27,13 @@ bool Modeller::insertRing() {
 }
 
 bool Modeller::deleteRing() {
-  using K = Selection::Kind;
   const Selection s = selection_;
-  if (s.kind != K::Ring && s.kind != K::Point) {
-    message_ = "delete ring: pick a ring or a control point first";
-    return false;
-  }
+  if (!ringPicked("delete ring")) return false;
   busy([&] {
     if (editor().deleteRing(s.segment, s.ring)) {
       message_ = "deleted ring " + std::to_string(s.ring);
       Selection seg;
-      seg.kind = K::Segment;
+      seg.kind = Selection::Kind::Segment;
       seg.segment = s.segment;
       select(seg, pickView_);
     } else {
