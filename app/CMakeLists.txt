@@ -1,5 +1,5 @@
-# The `human` executable: option parsing and the private X server; the work is done by
-# libhuman (human_core) and human_widgets.
+# The `human` executable: option parsing and the subcommands; the work is done by libhuman
+# (human_core) and human_widgets, whose public headers carry no VTK type.
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -7,7 +7,7 @@ add_executable(human
   main.cpp
   commands.cpp
   compare.cpp
-  private_x_server.cpp
+  options.cpp
   render_command.cpp
   sequence.cpp
 )

@@ -11,51 +11,16 @@
 
 #include "human/editor.h"
 #include "human/io.h"
+#include "human/log.h"
 #include "human/mesh.h"
+#include "human/model_load.h"
 #include "human/shapes.h"
 #include "human/subdivision.h"
 #include "human/tessellate.h"
 #include "human/widgets/modeller_window.h"
-#include "human/widgets/render.h"
-#include "private_x_server.h"
+#include "human/widgets/private_x_server.h"
 
 namespace human::app {
-namespace {
-
-// Loads and validates, then shapes each joint that has standard shapes at the model's posture
-// (thesis 4.3.3); a ModelError from the loader gets the file name in front.
-human::Body load(const std::string& path, const std::vector<PoseOverride>& poses = {}) {
-  try {
-    human::Body body = human::loadBody(path);
-    for (const PoseOverride& p : poses) {
-      const int s = body.find(p.segment);
-      if (s < 0) throw human::ModelError("no segment named \"" + p.segment + "\"");
-      const human::ClampReport r =
-          body.setPose(s, Eigen::Vector3d(p.degrees[0], p.degrees[1], p.degrees[2]) * (M_PI / 180));
-      for (const auto& c : r.items) {
-        std::fprintf(stderr, "human: %s: %s %s %g degrees is outside its limits, set to %g\n",
-                     path.c_str(), p.segment.c_str(), "rx\0ry\0rz" + 3 * c.axis,
-                     c.requested * 180 / M_PI, c.applied * 180 / M_PI);
-      }
-    }
-    const std::vector<human::JointShapes> shapes = human::loadBodyJointShapes(body, path);
-    for (const human::ShapeClamp& c : human::applyJointShapes(body, shapes)) {
-      std::fprintf(stderr,
-                   "human: %s: an orientation outside the standard shapes (%g degrees) "
-                   "was shaped as at %g degrees\n",
-                   path.c_str(), c.requested * 180 / M_PI, c.applied * 180 / M_PI);
-    }
-    body.validate();
-    return body;
-  } catch (const human::ModelError& e) {
-    const std::string what = e.what();
-    if (what.rfind(path, 0) == 0) throw;
-    throw human::ModelError(path + ": " + what);
-  }
-}
-
-}  // namespace
-
 // 92160 -> "92,160"
 std::string grouped(long long v) {
   std::string digits = std::to_string(v < 0 ? -v : v), out;
@@ -85,13 +50,38 @@ Counts count(const human::Body& body) {
 
 }  // namespace
 
+namespace {
+
+human::LoadedModel load(const std::string& path, const std::vector<PoseOverride>& poses = {}) {
+  human::LoadedModel m =
+      human::loadModelWithShapes(path, [&](human::Body& body, std::vector<std::string>& notes) {
+        for (const PoseOverride& p : poses) {
+          const int s = body.find(p.segment);
+          if (s < 0) throw human::ModelError("no segment named \"" + p.segment + "\"");
+          const human::ClampReport r = body.setPose(
+              s, Eigen::Vector3d(p.degrees[0], p.degrees[1], p.degrees[2]) * (M_PI / 180));
+          for (const auto& c : r.items) {
+            char buf[300];
+            std::snprintf(buf, sizeof buf, "%s: %s %s %g degrees is outside its limits, set to %g",
+                          path.c_str(), p.segment.c_str(), "rx\0ry\0rz" + 3 * c.axis,
+                          c.requested * 180 / M_PI, c.applied * 180 / M_PI);
+            notes.push_back(buf);
+          }
+        }
+      });
+  for (const std::string& n : m.notes) human::log(human::LogLevel::Note, "%s", n.c_str());
+  return m;
+}
+
+}  // namespace
+
 human::Body loadModel(const std::string& path, const std::vector<PoseOverride>& poses) {
-  return load(path, poses);
+  return load(path, poses).body;
 }
 
 int runInfo(const InfoArgs& args) {
-  const human::Body body = load(args.model);
-  human::Surfacer surfacer(*human::parseSmoothing(args.smoothing), args.samples);
+  const human::Body body = load(args.model).body;
+  human::Surfacer surfacer(args.smoothing, args.samples);
   const human::Mesh& mesh = surfacer.build(body);
   const human::MeshMeasures m = human::measure(mesh);
   const Counts c = count(body);
@@ -107,7 +97,7 @@ int runInfo(const InfoArgs& args) {
     j["points"] = c.points;
     j["patches"] = patches;
     j["samples"] = args.samples;
-    j["smoothing"] = args.smoothing;
+    j["smoothing"] = human::smoothingName(args.smoothing);
     j["vertices"] = mesh.positions.size();
     j["triangles"] = mesh.triangles.size();
     j["bounds"] = {{"min", {m.boundsMin.x(), m.boundsMin.y(), m.boundsMin.z()}},
@@ -135,7 +125,7 @@ int runInfo(const InfoArgs& args) {
   row("rings", grouped(c.rings));
   row("control points", grouped(c.points));
   row("patches", grouped(patches));
-  row("smoothing", args.smoothing);
+  row("smoothing", human::smoothingName(args.smoothing));
   row("vertices", grouped(static_cast<long long>(mesh.positions.size())) +
                       fmt("  (%d x %d samples a patch)", args.samples, args.samples));
   row("triangles", grouped(static_cast<long long>(mesh.triangles.size())));
@@ -173,7 +163,7 @@ int runEdit(const EditArgs& args) {
       if (std::filesystem::exists(user)) keys.load(user);
     }
   } catch (const hw::BindingError& e) {
-    std::fprintf(stderr, "human: %s\n", e.what());
+    human::log(human::LogLevel::Error, "%s", e.what());
     return kBadInput;
   }
   if (args.helpKeys) {
@@ -192,7 +182,8 @@ int runEdit(const EditArgs& args) {
                 ? "data/default.json"
                 : std::string(HUMAN_DATA_DIR) + "/default.json";
   }
-  const human::Body body = load(model);
+  const human::LoadedModel loaded = load(model);
+  const human::Body& body = loaded.body;
 
   hw::ModellerOptions options;
   options.modelPath = args.saveAs.empty() ? model : args.saveAs;
@@ -202,30 +193,30 @@ int runEdit(const EditArgs& args) {
   options.menuDwellSeconds = args.dwell;
   options.samples = args.samples;
   // MOVE JOINT and loaded postures shape the joints with the model's standard shapes.
-  options.shapeHook = human::jointShapesHook(human::loadBodyJointShapes(body, model));
+  options.shapeHook = human::jointShapesHook(loaded.shapes);
 
   hw::EditOptions edit;
-  edit.width = args.width;
-  edit.height = args.height;
+  edit.width = args.size.width;
+  edit.height = args.size.height;
   edit.play = args.play;
   edit.record = args.record;
   edit.screenshot = args.screenshot;
   edit.exitAfterPlay = args.exitAfterPlay;
   if (args.exitAfterPlay && args.play.empty()) {
-    std::fprintf(stderr, "human: --exit needs --play LOG\n");
+    human::log(human::LogLevel::Error, "--exit needs --play LOG");
     return kBadInput;
   }
   if (args.exitAfterPlay) edit.saveModel = args.saveAs;
 
-  std::optional<PrivateXServer> xserver;
-  if (PrivateXServer::needed()) {
+  std::optional<hw::PrivateXServer> xserver;
+  if (hw::PrivateXServer::needed()) {
     if (!args.exitAfterPlay) {
-      std::fprintf(stderr,
-                   "human: edit needs a display and DISPLAY is not set (run it on an X desktop, "
-                   "or replay a log without one: --play LOG --exit --screenshot PNG)\n");
+      human::log(human::LogLevel::Error,
+                 "edit needs a display and DISPLAY is not set (run it on an X desktop, or "
+                 "replay a log without one: --play LOG --exit --screenshot PNG)");
       return kBadInput;
     }
-    xserver.emplace(args.width, args.height, args.verbose);
+    xserver.emplace(args.size.width, args.size.height, args.verbose);
   }
   hw::runModeller(body, options, keys, edit);
   return kOk;

@@ -2,13 +2,29 @@
 // throws (main turns exceptions into messages and exit codes).
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "human/body.h"
+#include "human/subdivision.h"
+#include "human/widgets/frame_renderer.h"
+#include "human/widgets/view.h"
 #include "sequence.h"
 
 namespace human::app {
+
+/// An image or window size in pixels.
+struct Size {
+  int width = 1280, height = 800;
+};
+
+/// A view option's value: one of the four views, or (where allowed) the four-view layout.
+struct ViewChoice {
+  bool four = false;
+  human::widgets::View view = human::widgets::View::Front;
+};
 
 /// 92160 -> "92,160".
 std::string grouped(long long v);
@@ -18,26 +34,25 @@ enum Exit { kOk = 0, kDifferent = 1, kBadInput = 2, kInternal = 3 };
 
 struct RenderArgs {
   PostureArgs postures;  ///< the model; --posture, or --bvh with --frames, --bvh-map, --fit
-  std::string smoothing = "cardinal";  ///< cardinal, subdivision, subdivision-interpolating
-  std::string output;                  ///< may hold {frame}
-  std::string draw = "surface";        ///< surface, grid or both
-  std::string background;              ///< empty: the thesis's light green
-  std::string reference;               ///< a baseline PNG to compare with (may hold {frame})
+  human::Smoothing smoothing = human::Smoothing::Cardinal;
+  std::string output;  ///< may hold {frame}
+  human::widgets::Draw draw = human::widgets::Draw::Surface;
+  std::optional<std::array<double, 3>> background;  ///< none: the thesis's light green
+  std::string reference;  ///< a baseline PNG to compare with (may hold {frame})
   double threshold = 0.15;
   std::string diff;  ///< where the difference image goes; default OUTPUT.diff.png
   bool quiet = false;
-  std::string view = "four";  ///< front, side, top, perspective (or global), four
-  int width = 1280, height = 800;
+  ViewChoice view{true};
+  Size size;
   int samples = 9;  ///< tessellation samples per patch edge
   bool skeleton = true;
   int timeFrames = 0;  ///< extra frames to render and time (reported on stderr)
-  bool verbose = false;
 };
 int runRender(const RenderArgs& args);
 
 struct InfoArgs {
   std::string model;
-  std::string smoothing = "cardinal";
+  human::Smoothing smoothing = human::Smoothing::Cardinal;
   int samples = 9;
   bool json = false;
 };
@@ -56,15 +71,13 @@ struct CompareArgs {
   int repeat = 21;  ///< timed builds of each surface; the median is reported
   bool json = false, markdown = false;
   std::string image;  ///< the surfaces side by side as a PNG, when given
-  std::string view = "front";
-  int width = 1500, height = 800;
-  bool verbose = false;
+  ViewChoice view;
+  Size size{1500, 800};
 };
 /// human compare: the cardinal and the subdivision surfaces of one model, measured.
 int runCompare(const CompareArgs& args);
 
-/// Loads and validates a model file, sets the given postures, and shapes the joints that have
-/// standard shapes; errors name the file.
+/// loadModelWithShapes() with the given postures set first; its notes go to the log.
 human::Body loadModel(const std::string& path, const std::vector<PoseOverride>& poses = {});
 
 struct EditArgs {
@@ -72,7 +85,7 @@ struct EditArgs {
   std::string keys;    ///< key file over the defaults ("" reads the user's, if there is one)
   std::string slots;   ///< directory of the numbered posture and shape files
   std::string saveAs;  ///< where ctrl+s saves ("" is the model's own file)
-  int width = 1280, height = 800;
+  Size size;
   int samples = 9;
   double dwell = 0.4;  ///< seconds the button is held on a menu item to choose it
   std::string play, record, screenshot;
@@ -85,7 +98,7 @@ int runEdit(const EditArgs& args);
 
 struct ExportArgs {
   PostureArgs postures;
-  std::string smoothing = "cardinal";
+  human::Smoothing smoothing = human::Smoothing::Cardinal;
   std::string output;  ///< .obj, .stl, .ply, .vtp or .glb; may hold {frame}
   int samples = 9;
   bool quiet = false;

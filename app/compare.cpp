@@ -14,10 +14,11 @@
 #include <vector>
 
 #include "commands.h"
+#include "human/log.h"
 #include "human/subdivision.h"
 #include "human/tessellate.h"
+#include "human/widgets/private_x_server.h"
 #include "human/widgets/side_by_side.h"
-#include "private_x_server.h"
 
 namespace human::app {
 namespace {
@@ -121,9 +122,9 @@ int runCompare(const CompareArgs& args) {
   if (!args.image.empty()) {
     const int chains = static_cast<int>(body.chains().size());
     widgets::SideBySideOptions o;
-    o.width = args.width;
-    o.height = args.height;
-    o.view = *widgets::parseView(args.view);
+    o.width = args.size.width;
+    o.height = args.size.height;
+    o.view = args.view.view;
     std::vector<widgets::SideBySidePanel> panels(3);
     panels[0] = {&card, "cardinal (thesis 4.1)\nthrough every control point", {}};
     panels[1] = {s[1].mesh,
@@ -137,8 +138,10 @@ int runCompare(const CompareArgs& args) {
     double top = 0;
     for (double d : panels[1].distances) top = std::max(top, d);
     o.distanceMax = top <= 10 ? std::max(1.0, std::ceil(top)) : 5 * std::ceil(top / 5);
-    std::optional<PrivateXServer> xserver;
-    if (PrivateXServer::needed()) xserver.emplace(args.width, args.height, args.verbose);
+    std::optional<widgets::PrivateXServer> xserver;
+    if (widgets::PrivateXServer::needed()) {
+      xserver.emplace(args.size.width, args.size.height, logs(LogLevel::Detail));
+    }
     widgets::renderSideBySide(body, panels, o, args.image);
   }
 

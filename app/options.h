@@ -1,29 +1,32 @@
-// Command-line options shared by several subcommands.
+// Command-line options shared by several subcommands, each declared here once and parsed into
+// a typed value while the command line is read.
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <array>
+#include <optional>
+#include <string>
 
-#include "sequence.h"
+#include "commands.h"
 
 namespace human::app {
 
 /// --posture, --bvh, --bvh-map, --frames and --fit, filling `args`.
-inline void addPostureOptions(CLI::App* cmd, PostureArgs& args) {
-  auto* posture = cmd->add_option("--posture", args.posture,
-                                  "Posture file (docs/formats/posture.md) to pose the model with");
-  auto* bvh = cmd->add_option("--bvh", args.bvh, "BVH motion capture file to pose the model with");
-  posture->excludes(bvh);
-  cmd->add_option("--bvh-map", args.bvhMap,
-                  "Mapping of BVH joints to segments (docs/formats/bvh-map.md); default: the "
-                  "built-in map that fits the joint names (CMU, Mixamo, or the figure's own)")
-      ->needs(bvh);
-  cmd->add_option("--frames", args.frames,
-                  "BVH frames FIRST[:LAST[:STEP]], 0-based, LAST included (default: all)")
-      ->needs(bvh);
-  cmd->add_flag("--fit", args.fit,
-                "Fit the model's segment lengths to the BVH skeleton, so that every mapped joint "
-                "lies where the BVH puts it")
-      ->needs(bvh);
-}
+void addPostureOptions(CLI::App* cmd, PostureArgs& args);
+/// --samples: samples per patch edge, in the range the surface builders accept.
+void addSamplesOption(CLI::App* cmd, int& samples, const char* what = "Samples per patch edge");
+/// --smoothing: cardinal, subdivision or subdivision-interpolating.
+void addSmoothingOption(CLI::App* cmd, human::Smoothing& smoothing);
+/// --size WIDTHxHEIGHT (16..8192 each); the default is the value `size` holds.
+void addSizeOption(CLI::App* cmd, Size& size, const char* what = "Image size WIDTHxHEIGHT");
+/// --view: front, side, top, perspective (or global), and four when `allowFour`; the default
+/// is the value `view` holds.
+void addViewOption(CLI::App* cmd, ViewChoice& view, bool allowFour, const char* what);
+/// --background: a plain colour, parsed as the option is read.
+void addBackgroundOption(CLI::App* cmd, std::optional<std::array<double, 3>>& colour);
+/// -q,--quiet.
+void addQuietFlag(CLI::App* cmd, bool& quiet, const char* what);
+/// --json.
+void addJsonFlag(CLI::App* cmd, bool& json, const char* what = "Machine-readable output");
 
 }  // namespace human::app

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "human/digitized.h"
 #include "human/io.h"
+#include "human/log.h"
 #include "human/mesh.h"
 #include "human/posture.h"
 #include "human/shapes.h"
@@ -17,8 +18,8 @@
 #include "human/widgets/frame_renderer.h"
 #include "human/widgets/image_compare.h"
 #include "human/widgets/mesh_writer.h"
-#include "human/widgets/png_output.h"
-#include "private_x_server.h"
+#include "human/widgets/output_error.h"
+#include "human/widgets/private_x_server.h"
 #include "sequence.h"
 
 namespace human::app {
@@ -29,9 +30,8 @@ std::string baseName(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-void printNotes(const Sequence& seq, bool quiet) {
-  if (quiet) return;
-  for (const std::string& n : seq.notes()) std::fprintf(stderr, "human: %s\n", n.c_str());
+void printNotes(const Sequence& seq) {
+  for (const std::string& n : seq.notes()) log(LogLevel::Note, "%s", n.c_str());
 }
 
 // Output names for each frame; one name needs no {frame}, several do.
@@ -54,106 +54,143 @@ std::string diffName(const std::string& output) {
   return stem + ".diff.png";
 }
 
+// Grows `bounds` (xmin, xmax, ...) by the body's control points and joints; false when one
+// is not finite.
+bool addControlNet(const human::Body& body, double bounds[6]) {
+  const std::vector<Eigen::Isometry3d> world = body.worldTransforms();
+  bool finite = true;
+  auto add = [&](const Eigen::Vector3d& p) {
+    finite = finite && p.allFinite();
+    for (int a = 0; a < 3; ++a) {
+      bounds[2 * a] = std::min(bounds[2 * a], p[a]);
+      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], p[a]);
+    }
+  };
+  for (int s = 0; s < body.size(); ++s) {
+    add(world[s].translation());
+    add(world[s] * Eigen::Vector3d(0, 0, body.segment(s).length));
+    for (const human::Ring& r : body.segment(s).rings) {
+      for (int j = 0; j < static_cast<int>(r.points.size()); ++j) add(world[s] * r.point(j));
+    }
+  }
+  return finite;
+}
+
+// The cardinal patches pass through the control points and bulge a little between them: a
+// margin of a few per cent of the figure keeps every frame's surface inside the views.
+constexpr double kControlNetMargin = 0.03;
+
+// The top strip of the four views. No paths, dates or versions here: the same model must give
+// the same image anywhere.
+std::string infoText(const human::Body& body, const RenderArgs& args, const Sequence& seq,
+                     const human::Surfacer& surfacer, const human::Mesh& mesh) {
+  std::ostringstream info;
+  info << "MODEL  " << (body.name.empty() ? "(unnamed)" : body.name) << "  ("
+       << baseName(args.postures.model) << ")";
+  if (!seq.describe().empty()) info << "      POSTURE  " << seq.describe();
+  info << "      SEGMENTS  " << body.size() << "      PATCHES  " << grouped(surfacer.patches())
+       << "      TRIANGLES  " << grouped(static_cast<long long>(mesh.triangles.size()));
+  if (surfacer.smoothing() != human::Smoothing::Cardinal) {
+    info << "      SMOOTHING  " << human::smoothingName(surfacer.smoothing());
+  }
+  return info.str();
+}
+
+// Compares output k with its reference; true when they differ or cannot be compared.
+bool differs(const RenderArgs& args, const std::string& output, int frame, bool single) {
+  const int f = frame < 0 ? 0 : frame;
+  const std::string baseline = expandFrame(args.reference, f);
+  const std::string diff = args.diff.empty() ? diffName(output) : expandFrame(args.diff, f);
+  const auto c = human::widgets::compareImages(output, baseline, args.threshold, diff);
+  if (!c.problem.empty()) {
+    log(LogLevel::Error, "%s: cannot compare: %s", output.c_str(), c.problem.c_str());
+    return true;
+  }
+  if (!c.same) {
+    log(LogLevel::Error, "%s differs from %s: error %.4f > threshold %.4f; see %s", output.c_str(),
+        baseline.c_str(), c.error, args.threshold, diff.c_str());
+    return true;
+  }
+  if (single) {
+    log(LogLevel::Note, "%s matches %s (error %.4f, threshold %.4f)", output.c_str(),
+        baseline.c_str(), c.error, args.threshold);
+  }
+  return false;
+}
+
 }  // namespace
 
 int runRender(const RenderArgs& args) {
   Sequence seq(args.postures);
   const std::vector<std::string> outputs = outputNames(args.output, seq, "-o");
-  std::optional<std::array<double, 3>> background;
-  if (!args.background.empty()) {
-    background = human::widgets::parseColour(args.background);
-    if (!background) {
-      throw ParseError("--background " + args.background +
-                       ": expected #rrggbb, r,g,b or white, black, grey, green");
-    }
-  }
 
-  // Tessellate every frame first: the cameras frame the whole range, so the figure does not
-  // jump about, and every input problem shows before the X server starts.
-  human::Surfacer surfacer(*human::parseSmoothing(args.smoothing), args.samples);
+  // Pose every frame first, before the X server starts, so that every input problem shows at
+  // once; a range's cameras frame the control nets of all its frames, so the figure does not
+  // jump about, and each frame is still tessellated only once, when it is rendered.
+  std::vector<human::Body> bodies;
   double bounds[6] = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
   for (size_t k = 0; k < seq.frames().size(); ++k) {
-    const human::Mesh& mesh = surfacer.build(seq.pose(k));
-    const human::MeshMeasures m = human::measure(mesh);
-    if (!m.boundsMin.allFinite() || !m.boundsMax.allFinite()) {
+    bodies.push_back(seq.pose(k));
+    if (!addControlNet(bodies.back(), bounds)) {
       throw ModelError("frame " + std::to_string(seq.frames()[k]) +
                        " gives a surface that is not finite");
     }
-    for (int a = 0; a < 3; ++a) {
-      bounds[2 * a] = std::min(bounds[2 * a], m.boundsMin[a]);
-      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], m.boundsMax[a]);
-    }
   }
-  printNotes(seq, args.quiet);
+  printNotes(seq);
 
   human::widgets::FrameOptions options;
-  options.render.width = args.width;
-  options.render.height = args.height;
+  options.render.width = args.size.width;
+  options.render.height = args.size.height;
   options.render.skeleton = args.skeleton;
-  options.render.four = args.view == "four";
-  if (!options.render.four) options.render.view = *human::widgets::parseView(args.view);
-  options.draw = args.draw == "grid"   ? human::widgets::Draw::Grid
-                 : args.draw == "both" ? human::widgets::Draw::Both
-                                       : human::widgets::Draw::Surface;
-  options.background = background;
+  options.render.four = args.view.four;
+  options.render.view = args.view.view;
+  options.draw = args.draw;
+  options.background = args.background;
 
-  std::optional<PrivateXServer> xserver;
-  if (PrivateXServer::needed()) xserver.emplace(args.width, args.height, args.verbose);
+  std::optional<human::widgets::PrivateXServer> xserver;
+  if (human::widgets::PrivateXServer::needed()) {
+    xserver.emplace(args.size.width, args.size.height, logs(LogLevel::Detail));
+  }
 
+  human::Surfacer surfacer(args.smoothing, args.samples);
   human::widgets::FrameRenderer renderer(options);
-  renderer.fitCameras(bounds);
+  if (bodies.size() > 1) {
+    const double margin =
+        kControlNetMargin *
+        std::max({bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]});
+    for (int a = 0; a < 3; ++a) {
+      bounds[2 * a] -= margin;
+      bounds[2 * a + 1] += margin;
+    }
+    renderer.fitCameras(bounds);
+  }
   Progress progress(static_cast<int>(outputs.size()), args.quiet, "frames");
   int different = 0;
   for (size_t k = 0; k < outputs.size(); ++k) {
-    const human::Body& body = seq.pose(k);
+    const human::Body& body = bodies[k];
     const human::Mesh& mesh = surfacer.build(body);
-    if (options.render.four) {
-      // No paths, dates or versions here: the same model must give the same image anywhere.
-      std::ostringstream info;
-      info << "MODEL  " << (body.name.empty() ? "(unnamed)" : body.name) << "  ("
-           << baseName(args.postures.model) << ")";
-      if (!seq.describe().empty()) info << "      POSTURE  " << seq.describe();
-      info << "      SEGMENTS  " << body.size() << "      PATCHES  " << grouped(surfacer.patches())
-           << "      TRIANGLES  " << grouped(static_cast<long long>(mesh.triangles.size()));
-      if (surfacer.smoothing() != human::Smoothing::Cardinal) {
-        info << "      SMOOTHING  " << human::smoothingName(surfacer.smoothing());
+    for (const Eigen::Vector3d& p : mesh.positions) {
+      if (!p.allFinite()) {
+        throw ModelError("frame " + std::to_string(seq.frames()[k]) +
+                         " gives a surface that is not finite");
       }
-      renderer.setInfoText(info.str());
     }
+    if (options.render.four) renderer.setInfoText(infoText(body, args, seq, surfacer, mesh));
     renderer.show(body, mesh);
     if (args.timeFrames > 0 && k == 0) {
       const double mean = renderer.renderFrames(args.timeFrames);
-      std::fprintf(stderr, "human: mean of %d more frames %.1f ms\n", args.timeFrames, 1e3 * mean);
+      log(LogLevel::Error, "mean of %d more frames %.1f ms", args.timeFrames, 1e3 * mean);
     }
     const double seconds = renderer.write(outputs[k]);
-    if (args.verbose) {
-      std::fprintf(stderr, "human: %s: rendered and written in %.1f ms\n", outputs[k].c_str(),
-                   1e3 * seconds);
-    }
+    log(LogLevel::Detail, "%s: rendered and written in %.1f ms", outputs[k].c_str(), 1e3 * seconds);
     progress.step();
     if (!args.reference.empty()) {
-      const int f = seq.frames()[k] < 0 ? 0 : seq.frames()[k];
-      const std::string baseline = expandFrame(args.reference, f);
-      const std::string diff = args.diff.empty() ? diffName(outputs[k]) : expandFrame(args.diff, f);
-      const auto c = human::widgets::compareImages(outputs[k], baseline, args.threshold, diff);
-      if (!c.problem.empty()) {
-        ++different;
-        std::fprintf(stderr, "human: %s: cannot compare: %s\n", outputs[k].c_str(),
-                     c.problem.c_str());
-      } else if (!c.same) {
-        ++different;
-        std::fprintf(stderr, "human: %s differs from %s: error %.4f > threshold %.4f; see %s\n",
-                     outputs[k].c_str(), baseline.c_str(), c.error, args.threshold, diff.c_str());
-      } else if (!args.quiet && outputs.size() == 1) {
-        std::fprintf(stderr, "human: %s matches %s (error %.4f, threshold %.4f)\n",
-                     outputs[k].c_str(), baseline.c_str(), c.error, args.threshold);
-      }
+      different += differs(args, outputs[k], seq.frames()[k], outputs.size() == 1);
     }
   }
   if (outputs.size() > 1) progress.finish();
   if (different > 0) {
-    std::fprintf(stderr, "human: %d of %zu images differ from their reference\n", different,
-                 outputs.size());
+    log(LogLevel::Error, "%d of %zu images differ from their reference", different, outputs.size());
     return kDifferent;
   }
   return kOk;
@@ -166,7 +203,7 @@ int runExport(const ExportArgs& args) {
   }
   Sequence seq(args.postures);
   const std::vector<std::string> outputs = outputNames(args.output, seq, "-o");
-  human::Surfacer surfacer(*human::parseSmoothing(args.smoothing), args.samples);
+  human::Surfacer surfacer(args.smoothing, args.samples);
   Progress progress(static_cast<int>(outputs.size()), args.quiet, "meshes");
   for (size_t k = 0; k < outputs.size(); ++k) {
     const human::Body& body = seq.pose(k);
@@ -177,7 +214,7 @@ int runExport(const ExportArgs& args) {
     human::widgets::writeMesh(mesh, body, outputs[k]);
     progress.step();
   }
-  printNotes(seq, args.quiet);
+  printNotes(seq);
   if (outputs.size() > 1) progress.finish();
   return kOk;
 }
@@ -228,10 +265,10 @@ int runDigitized(const DigitizedArgs& args) {
   std::vector<std::string> dropped;
   human::writeFileKeepingBackup(args.write, human::formatDigitized(body, &dropped));
   if (!dropped.empty()) {
-    std::fprintf(stderr,
-                 "human: %zu tilted rings were written untilted (the form of thesis 7.3 has no "
-                 "tilt), the first: %s\n",
-                 dropped.size(), dropped[0].c_str());
+    log(LogLevel::Note,
+        "%zu tilted rings were written untilted (the form of thesis 7.3 has no tilt), the "
+        "first: %s",
+        dropped.size(), dropped[0].c_str());
   }
   return kOk;
 }

@@ -7,6 +7,8 @@
 #include <cstdlib>
 
 #include "human/io.h"
+#include "human/log.h"
+#include "human/model_load.h"
 #include "human/posture.h"
 #include "human/shapes.h"
 
@@ -24,18 +26,6 @@ bool parseInt(const std::string& s, long& out) {
   }
   out = std::strtol(s.c_str(), nullptr, 10);
   return true;
-}
-
-// Names the file in front of a ModelError.
-template <typename F>
-auto naming(const std::string& path, F f) {
-  try {
-    return f();
-  } catch (const human::ModelError& e) {
-    const std::string what = e.what();
-    if (what.rfind(path, 0) == 0) throw;
-    throw human::ModelError(path + ": " + what);
-  }
 }
 
 std::string baseName(const std::string& path) {
@@ -106,27 +96,28 @@ std::string expandFrame(const std::string& pattern, int frame) {
 }
 
 Sequence::Sequence(const PostureArgs& args) {
-  model_ = std::make_unique<Body>(naming(args.model, [&] { return loadBody(args.model); }));
-  shapes_ = loadBodyJointShapes(*model_, args.model);
-  modelPath_ = args.model;
   if (!args.posture.empty() && !args.bvh.empty()) {
     throw ParseError("--posture and --bvh: give one or the other");
   }
   if (args.bvh.empty() && (!args.frames.empty() || !args.bvhMap.empty() || args.fit)) {
     throw ParseError("--frames, --bvh-map and --fit need --bvh");
   }
-  current_ = *model_;
+  modelPath_ = args.model;
+  PoseStep pose;
   if (!args.posture.empty()) {
-    const Posture p = loadPosture(args.posture);
-    applyPosture(current_, p, &notes_);
-    source_ = baseName(args.posture);
-    frames_ = {-1};
-    shape();
-    return;
+    pose = [&args](Body& body, std::vector<std::string>& notes) {
+      applyPosture(body, loadPosture(args.posture), &notes);
+    };
   }
+  LoadedModel loaded = loadModelWithShapes(args.model, pose);
+  model_ = std::make_unique<Body>(std::move(loaded.model));
+  shapes_ = std::move(loaded.shapes);
   if (args.bvh.empty()) {
+    // One posture: the model's own or the posture file's, posed and shaped by the loader.
+    current_ = std::move(loaded.body);
+    notes_ = std::move(loaded.notes);
+    if (!args.posture.empty()) source_ = baseName(args.posture);
     frames_ = {-1};
-    shape();
     return;
   }
   bvh_ = std::make_unique<Bvh>(loadBvh(args.bvh));
@@ -190,8 +181,7 @@ const Body& Sequence::pose(size_t k) {
 
 void Sequence::shape() {
   if (shapes_.empty()) return;
-  const std::vector<ShapeClamp> clamps =
-      naming(modelPath_, [&] { return applyJointShapes(current_, shapes_); });
+  const std::vector<std::string> clamps = shapeJoints(current_, shapes_, modelPath_);
   // The standards were made for the model's own lengths: stretch them as --fit stretched the
   // segments they shape.
   if (!stretch_.empty()) {
@@ -201,19 +191,13 @@ void Sequence::shape() {
       }
     }
   }
-  naming(modelPath_, [&] {
+  namingFile(modelPath_, [&] {
     current_.validate();
     return 0;
   });
   if (!clamps.empty() && !shapeClampNoted_) {
     shapeClampNoted_ = true;
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "%s: an orientation outside the standard shapes (%g degrees) was shaped as at "
-                  "%g degrees%s",
-                  modelPath_.c_str(), clamps[0].requested / kDeg, clamps[0].applied / kDeg,
-                  frames_.size() > 1 ? " (and maybe in other frames)" : "");
-    notes_.push_back(buf);
+    notes_.push_back(clamps[0] + (frames_.size() > 1 ? " (and maybe in other frames)" : ""));
   }
 }
 
@@ -239,24 +223,22 @@ void Progress::step() {
   if (tty_) {
     constexpr int kWidth = 30;
     const int filled = kWidth * done_ / total_;
-    std::fprintf(stderr, "\rhuman: [%.*s%*s] %d/%d %s  %.1f fps  %d:%02d left ", filled,
-                 "##############################", kWidth - filled, "", done_, total_, what_, fps,
-                 minutes, seconds);
-    if (done_ == total_) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
+    logProgress("[%.*s%*s] %d/%d %s  %.1f fps  %d:%02d left %s", filled,
+                "##############################", kWidth - filled, "", done_, total_, what_, fps,
+                minutes, seconds, done_ == total_ ? "\n" : "");
     return;
   }
   if (done_ < total_ && std::chrono::duration<double>(now - lastLine_).count() < 1) return;
   lastLine_ = now;
-  std::fprintf(stderr, "human: %d/%d %s, %.1f fps, %d:%02d left\n", done_, total_, what_, fps,
-               minutes, seconds);
+  log(LogLevel::Note, "%d/%d %s, %.1f fps, %d:%02d left", done_, total_, what_, fps, minutes,
+      seconds);
 }
 
 void Progress::finish() {
   if (quiet_) return;
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-  std::fprintf(stderr, "human: %d %s in %.2f s (%.1f frames a second)\n", done_, what_, elapsed,
-               elapsed > 0 ? done_ / elapsed : 0.0);
+  log(LogLevel::Note, "%d %s in %.2f s (%.1f frames a second)", done_, what_, elapsed,
+      elapsed > 0 ? done_ / elapsed : 0.0);
 }
 
 }  // namespace human::app

@@ -10,8 +10,10 @@ add_library(human_core
   src/c_api.cpp
   src/digitized.cpp
   src/json.cpp
+  src/log.cpp
   src/io.cpp
   src/mesh.cpp
+  src/model_load.cpp
   src/shapes.cpp
   src/shapes_io.cpp
   src/slots.cpp

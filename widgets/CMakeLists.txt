@@ -24,10 +24,12 @@ add_library(human_widgets
   src/modes.cpp
   src/frame_renderer.cpp
   src/grid.cpp
+  src/grid_colour.cpp
   src/image_compare.cpp
   src/mesh_writer.cpp
   src/png_output.cpp
   src/polydata.cpp
+  src/private_x_server.cpp
   src/popup_menu.cpp
   src/render.cpp
   src/side_by_side.cpp
@@ -40,7 +42,13 @@ add_library(human_widgets
   src/scene_picker.cpp
   src/x_pointer.cpp
 )
-target_include_directories(human_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# include/ holds the faces without VTK types; the VTK-typed headers stay in src/, seen by the
+# widgets and, through human_widgets_private, by the tests that build scenes themselves.
+target_include_directories(human_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+add_library(human_widgets_private INTERFACE)
+target_include_directories(human_widgets_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(human_widgets_private INTERFACE human_widgets)
 target_link_libraries(human_widgets PUBLIC human_core ${VTK_LIBRARIES})
 # The modeller: a key file in JSON; X11 to send the pointer back to the picked point.
 find_package(nlohmann_json 3 REQUIRED)

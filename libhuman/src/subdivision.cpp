@@ -11,6 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "human/samples.h"
 #include "human/tessellate.h"
 
 namespace human {
@@ -339,8 +340,10 @@ struct SubdivisionSurface::Impl {
 };
 
 SubdivisionSurface::SubdivisionSurface(int samples, bool interpolating) {
-  if (samples < 2 || samples > 65) {
-    throw std::invalid_argument("samples per patch edge must be between 2 and 65");
+  if (samples < kMinSamples || samples > kMaxSamples) {
+    throw std::invalid_argument("samples per patch edge must be between " +
+                                std::to_string(kMinSamples) + " and " +
+                                std::to_string(kMaxSamples));
   }
   impl_ = std::make_unique<Impl>(samples, interpolating);
 }

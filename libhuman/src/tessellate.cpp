@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "geometry_util.h"
+#include "human/samples.h"
 
 namespace human {
 
@@ -413,8 +414,10 @@ struct Tessellator::Impl {
 };
 
 Tessellator::Tessellator(int samples) {
-  if (samples < 2 || samples > 65) {
-    throw std::invalid_argument("samples per patch edge must be between 2 and 65");
+  if (samples < kMinSamples || samples > kMaxSamples) {
+    throw std::invalid_argument("samples per patch edge must be between " +
+                                std::to_string(kMinSamples) + " and " +
+                                std::to_string(kMaxSamples));
   }
   impl_ = std::make_unique<Impl>(samples);
 }

@@ -15,9 +15,9 @@
 #include "human/io.h"
 #include "human/retarget.h"
 #include "human/tessellate.h"
-#include "human/widgets/png_output.h"
-#include "human/widgets/polydata.h"
-#include "human/widgets/surface.h"
+#include "png_output.h"
+#include "polydata.h"
+#include "surface.h"
 #include "human/widgets/view_layout.h"
 
 int main(int argc, char** argv) {

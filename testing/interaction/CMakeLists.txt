@@ -1,14 +1,12 @@
 # The modeller's tests: recorded interactions replayed for every mode, picking in each view, a
 # random-event test. They need an X server; without DISPLAY they start a private Xvfb (the
-# same code as human's own, app/private_x_server.cpp).
+# widgets' PrivateXServer, as human does).
 find_package(GTest REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOImage ImagingCore InteractionStyle
              RenderingCore RenderingFreeType RenderingOpenGL2)
 
-add_library(human_interaction_harness STATIC harness.cpp scenarios.cpp
-                                             ${PROJECT_SOURCE_DIR}/app/private_x_server.cpp)
-target_include_directories(human_interaction_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                                                            ${PROJECT_SOURCE_DIR}/app)
+add_library(human_interaction_harness STATIC harness.cpp scenarios.cpp)
+target_include_directories(human_interaction_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(human_interaction_harness PUBLIC human_widgets GTest::gtest)
 target_compile_definitions(human_interaction_harness PUBLIC
   HUMAN_DATA_DIR="${HUMAN_DATA_DIR}"

@@ -1,12 +1,7 @@
 #include "harness.h"
 
 #include <vtkCommand.h>
-#include <vtkImageData.h>
-#include <vtkImageDifference.h>
-#include <vtkImageExtractComponents.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
-#include <vtkPNGWriter.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -14,16 +9,16 @@
 
 #include "human/editor.h"
 #include "human/io.h"
-#include "human/widgets/png_output.h"
-#include "private_x_server.h"
+#include "human/widgets/image_compare.h"
+#include "human/widgets/private_x_server.h"
 
 namespace human::testing {
 
 namespace hw = human::widgets;
 
 void ensureXServer() {
-  static std::optional<human::app::PrivateXServer> server;
-  if (!server && human::app::PrivateXServer::needed()) server.emplace(1920, 1200, false);
+  static std::optional<hw::PrivateXServer> server;
+  if (!server && hw::PrivateXServer::needed()) server.emplace(1920, 1200, false);
 }
 
 namespace {
@@ -115,22 +110,6 @@ Eigen::Vector2i onScreen(hw::Modeller& m, hw::View view, const hw::Selection& s)
   return onScreen(m, view, m.scene().anchor(s));
 }
 
-namespace {
-
-vtkSmartPointer<vtkImageData> readRgb(const std::string& path) {
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(path.c_str())) return nullptr;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkNew<vtkImageExtractComponents> rgb;
-  rgb->SetInputData(reader->GetOutput());
-  rgb->SetComponents(0, 1, 2);
-  rgb->Update();
-  return rgb->GetOutput();
-}
-
-}  // namespace
-
 std::string logPath(const std::string& name) {
   return std::string(HUMAN_INTERACTION_DIR) + "/logs/" + name + ".log";
 }
@@ -153,29 +132,12 @@ std::string scratchDirectory(const std::string& name) {
            << "no baseline " << baseline << "; the window is in " << candidate
            << ": look at it, and copy it there if it shows what a user should see";
   }
-  vtkSmartPointer<vtkImageData> a = readRgb(candidate), b = readRgb(baseline);
-  if (!a || !b)
-    return ::testing::AssertionFailure() << "cannot read " << candidate << " or " << baseline;
-  const int* da = a->GetDimensions();
-  const int* db = b->GetDimensions();
-  if (da[0] != db[0] || da[1] != db[1]) {
-    return ::testing::AssertionFailure()
-           << "size " << da[0] << "x" << da[1] << ", baseline " << db[0] << "x" << db[1];
-  }
-  vtkNew<vtkImageDifference> diff;
-  diff->SetInputData(a);
-  diff->SetImageData(b);
-  diff->SetThreshold(105);
-  diff->Update();
-  const double error = diff->GetThresholdedError();
-  if (error <= threshold) return ::testing::AssertionSuccess();
   const std::string diffPath = std::string(HUMAN_SCRATCH_DIR) + "/" + name + ".diff.png";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(diffPath.c_str());
-  writer->SetInputConnection(diff->GetOutputPort());
-  writer->Write();
+  const hw::ImageComparison c = hw::compareImages(candidate, baseline, threshold, diffPath);
+  if (!c.problem.empty()) return ::testing::AssertionFailure() << name << ": " << c.problem;
+  if (c.same) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
-         << name << ": thresholded error " << error << " > " << threshold << "; candidate "
+         << name << ": thresholded error " << c.error << " > " << threshold << "; candidate "
          << candidate << ", difference " << diffPath;
 }
 

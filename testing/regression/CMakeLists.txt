@@ -5,19 +5,16 @@ if(NOT TARGET human)
   return()
 endif()
 
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel ImagingCore IOImage)
 find_package(CLI11 REQUIRED CONFIG)
 
 add_executable(human_image_compare image_compare.cpp)
-target_link_libraries(human_image_compare PRIVATE VTK::CommonCore VTK::CommonDataModel
-                                                  VTK::ImagingCore VTK::IOImage CLI11::CLI11)
-vtk_module_autoinit(TARGETS human_image_compare
-                    MODULES VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage)
+target_link_libraries(human_image_compare PRIVATE human_widgets CLI11::CLI11)
 
 # Unit checks of the widgets that need no X server (nothing is rendered).
 find_package(GTest REQUIRED)
 add_executable(human_widgets_tests widgets_test.cpp)
-target_link_libraries(human_widgets_tests PRIVATE human_widgets GTest::gtest GTest::gtest_main)
+target_link_libraries(human_widgets_tests PRIVATE human_widgets_private GTest::gtest
+                                                  GTest::gtest_main)
 target_compile_definitions(human_widgets_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
 include(GoogleTest)
 gtest_discover_tests(human_widgets_tests DISCOVERY_TIMEOUT 60
@@ -38,8 +35,8 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 
 add_test(NAME render_default_four
   COMMAND bash ${here}/render_compare.sh
-    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
-    ${HUMAN_DATA_DIR}/default.json ${out}/default_four.png ${here}/baselines/default_four.png
+    $<TARGET_FILE:human> ${HUMAN_DATA_DIR}/default.json ${out}/default_four.png
+    ${here}/baselines/default_four.png
     --view four --size 1280x800)
 
 add_test(NAME render_no_display_no_stray_xvfb

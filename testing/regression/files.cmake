@@ -5,14 +5,12 @@ set(model ${HUMAN_DATA_DIR}/default.json)
 
 add_test(NAME render_posture_file_four
   COMMAND bash ${here}/render_compare.sh
-    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
-    ${model} ${out}/posture_stride.png ${here}/baselines/posture_stride.png
+    $<TARGET_FILE:human> ${model} ${out}/posture_stride.png ${here}/baselines/posture_stride.png
     --posture ${HUMAN_DATA_DIR}/postures/stride.json --view four --size 960x600)
 
 add_test(NAME render_bvh_frame_surface_and_grid
   COMMAND bash ${here}/render_compare.sh
-    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
-    ${model} ${out}/walk30_both.png ${here}/baselines/walk30_both.png
+    $<TARGET_FILE:human> ${model} ${out}/walk30_both.png ${here}/baselines/walk30_both.png
     --bvh ${walk} --frames 30 --both --view perspective --size 640x480 --quiet)
 
 add_test(NAME render_bvh_range_one_xvfb_progress_quiet
@@ -62,4 +60,4 @@ set_tests_properties(export_formats_and_bvh_range render_frames_out_of_range_exi
 
 # The plain-VTK floor that testing/bench/render_bench.sh sets beside `human render`.
 add_executable(human_render_floor ${here}/../bench/render_floor.cpp)
-target_link_libraries(human_render_floor PRIVATE human_widgets)
+target_link_libraries(human_render_floor PRIVATE human_widgets_private)

@@ -17,8 +17,8 @@
 
 #include "human/io.h"
 #include "human/tessellate.h"
-#include "human/widgets/polydata.h"
-#include "human/widgets/skeleton.h"
+#include "polydata.h"
+#include "skeleton.h"
 #include "human/widgets/view.h"
 #include "human/widgets/view_layout.h"
 

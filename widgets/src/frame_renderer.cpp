@@ -1,25 +1,24 @@
 #include "human/widgets/frame_renderer.h"
 
-#include <vtkDataArray.h>
-#include <vtkDoubleArray.h>
-#include <vtkFloatArray.h>
+#include <vtkCellArray.h>
 #include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
-#include "human/widgets/grid.h"
-#include "human/widgets/png_output.h"
-#include "human/widgets/polydata.h"
-#include "human/widgets/skeleton.h"
-#include "human/widgets/surface.h"
+#include "grid.h"
 #include "human/widgets/view_layout.h"
+#include "png_output.h"
+#include "polydata.h"
+#include "skeleton.h"
+#include "surface.h"
 
 namespace human::widgets {
 
@@ -27,25 +26,28 @@ struct FrameRenderer::Impl {
   FrameOptions options;
   vtkNew<vtkRenderWindow> window;
   std::unique_ptr<ViewLayout> layout;
-  vtkSmartPointer<vtkPolyData> surface, skeleton, grid;
-  vtkSmartPointer<vtkActor> surfaceActor, skeletonActor, gridActor;
-  size_t vertices = 0, triangles = 0;
+  vtkSmartPointer<vtkPolyData> surface, skeleton;
+  vtkSmartPointer<vtkActor> surfaceActor, skeletonActor;
+  // The grid, once a view: the views share its lines but colour it for their own camera.
+  vtkSmartPointer<vtkCellArray> gridCells;
+  std::vector<std::pair<View, vtkSmartPointer<vtkPolyData>>> grids;
   bool built = false, fitted = false;
+
+  bool drawGrid() const { return options.draw != Draw::Surface; }
 
   void build(const human::Body& body, const human::Mesh& mesh) {
     surface = toPolyData(mesh);
-    vertices = mesh.positions.size();
-    triangles = mesh.triangles.size();
     const bool drawSurface = options.draw != Draw::Grid;
-    const bool drawGrid = options.draw != Draw::Surface;
     surfaceActor = makeSurfaceActor(surface);
     if (drawSurface) layout->addProp(surfaceActor);
-    if (drawGrid) {
-      grid = gridPolyData(mesh, surface);
-      gridActor = makeGridActor(grid);
+    if (drawGrid()) {
+      gridCells = gridLines(mesh);
+      for (View v : layout->views()) {
+        grids.emplace_back(v, gridPolyData(gridCells, surface));
+        layout->renderer(v)->AddActor(makeGridActor(grids.back().second));
+      }
       // The curves lie on the surface: push the surface's polygons back a little in depth so
       // that the curves in front win and those behind stay hidden.
-      layout->addProp(gridActor);
       if (drawSurface) {
         surfaceActor->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
         surfaceActor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(2, 2);
@@ -58,33 +60,11 @@ struct FrameRenderer::Impl {
   }
 
   void update(const human::Body& body, const human::Mesh& mesh) {
-    if (mesh.positions.size() != vertices || mesh.triangles.size() != triangles) {
-      surface->ShallowCopy(toPolyData(mesh));
-      vertices = mesh.positions.size();
-      triangles = mesh.triangles.size();
-      if (grid) grid->ShallowCopy(gridPolyData(mesh, surface));
-    } else {
-      // toPolyData made double points and float normals: write them straight in.
-      vtkPoints* points = surface->GetPoints();
-      auto* xyz = vtkDoubleArray::SafeDownCast(points->GetData());
-      auto* normals = vtkFloatArray::SafeDownCast(surface->GetPointData()->GetNormals());
-      double* p = xyz->GetPointer(0);
-      float* n = normals->GetPointer(0);
-      for (size_t i = 0; i < vertices; ++i) {
-        for (int k = 0; k < 3; ++k) {
-          p[3 * i + k] = mesh.positions[i][k];
-          n[3 * i + k] = static_cast<float>(mesh.normals[i][k]);
-        }
-      }
-      xyz->Modified();
-      points->Modified();
-      normals->Modified();
-      surface->Modified();
-      if (grid) {
-        updateGridColours(grid, surface);
-        grid->Modified();
-      }
+    if (updatePolyData(surface, mesh) && drawGrid()) {
+      gridCells = gridLines(mesh);
+      for (auto& [v, grid] : grids) grid->ShallowCopy(gridPolyData(gridCells, surface));
     }
+    for (auto& [v, grid] : grids) grid->Modified();
     if (skeleton) skeleton->ShallowCopy(skeletonPolyData(body));
   }
 };
@@ -132,6 +112,7 @@ void FrameRenderer::show(const human::Body& body, const human::Mesh& mesh) {
     d.update(body, mesh);
   }
   if (!d.fitted) {
+    // Fit to the surface; a body with no surface yet still has its skeleton.
     double bounds[6] = {-0.5, 0.5, -0.5, 0.5, 0, 1};
     if (d.surface->GetNumberOfPoints() > 0) {
       d.surface->GetBounds(bounds);
@@ -141,6 +122,7 @@ void FrameRenderer::show(const human::Body& body, const human::Mesh& mesh) {
     }
     fitCameras(bounds);
   }
+  for (auto& [v, grid] : d.grids) colourGrid(grid, mesh, body, d.layout->camera(v));
 }
 
 double FrameRenderer::renderFrames(int frames) {

@@ -1,4 +1,4 @@
-#include "human/widgets/grid.h"
+#include "grid.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -12,6 +12,8 @@
 #include <map>
 #include <set>
 
+#include "human/widgets/grid_colour.h"
+
 namespace human::widgets {
 namespace {
 
@@ -19,7 +21,7 @@ bool whole(double x) { return std::abs(x - std::round(x)) < 1e-9; }
 
 }  // namespace
 
-vtkSmartPointer<vtkPolyData> gridPolyData(const human::Mesh& mesh, vtkPolyData* surface) {
+vtkSmartPointer<vtkCellArray> gridLines(const human::Mesh& mesh) {
   // A pole is the only vertex of its chain at its u; every meridian runs into it.
   std::map<std::pair<int, long long>, int> perRow;
   auto rowKey = [&](int v) {
@@ -41,11 +43,15 @@ vtkSmartPointer<vtkPolyData> gridPolyData(const human::Mesh& mesh, vtkPolyData* 
       edges.insert({a, b});
     }
   }
-  vtkNew<vtkCellArray> lines;
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
   for (const auto& [a, b] : edges) {
     const vtkIdType ids[2] = {a, b};
     lines->InsertNextCell(2, ids);
   }
+  return lines;
+}
+
+vtkSmartPointer<vtkPolyData> gridPolyData(vtkCellArray* lines, vtkPolyData* surface) {
   auto grid = vtkSmartPointer<vtkPolyData>::New();
   grid->SetPoints(surface->GetPoints());
   grid->SetLines(lines);
@@ -54,18 +60,25 @@ vtkSmartPointer<vtkPolyData> gridPolyData(const human::Mesh& mesh, vtkPolyData* 
   colours->SetNumberOfComponents(3);
   colours->SetNumberOfTuples(surface->GetNumberOfPoints());
   grid->GetPointData()->SetScalars(colours);
-  updateGridColours(grid, surface);
   return grid;
 }
 
-void updateGridColours(vtkPolyData* grid, vtkPolyData* surface) {
+void colourGrid(vtkPolyData* grid, const human::Mesh& mesh, const human::Body& body,
+                vtkCamera* camera) {
   auto* colours = vtkUnsignedCharArray::SafeDownCast(grid->GetPointData()->GetScalars());
-  vtkDataArray* normals = surface->GetPointData()->GetNormals();
-  if (!colours || !normals) return;
-  // Thesis 3.3: light blue in front, light red at the back.
-  const unsigned char front[3] = {120, 190, 255}, back[3] = {255, 150, 150};
+  if (!colours || colours->GetNumberOfTuples() != static_cast<vtkIdType>(mesh.positions.size())) {
+    return;
+  }
+  const std::vector<Eigen::Isometry3d> world = body.worldTransforms();
+  GridCamera c;
+  camera->GetPosition(c.eye.data());
+  camera->GetDirectionOfProjection(c.direction.data());
+  c.parallel = camera->GetParallelProjection();
   for (vtkIdType i = 0; i < colours->GetNumberOfTuples(); ++i) {
-    colours->SetTypedTuple(i, normals->GetComponent(i, 1) >= 0 ? front : back);
+    const int s = mesh.segment[i];
+    const bool front = s >= 0 && s < body.size() &&
+                       onFrontHalf(mesh.positions[i], world[s], body.segment(s).length, c);
+    colours->SetTypedTuple(i, front ? kGridFront : kGridBack);
   }
   colours->Modified();
 }

@@ -8,8 +8,8 @@
 
 #include "human/io.h"
 #include "human/mesh_export.h"
-#include "human/widgets/png_output.h"
-#include "human/widgets/polydata.h"
+#include "png_output.h"
+#include "polydata.h"
 
 namespace human::widgets {
 namespace {

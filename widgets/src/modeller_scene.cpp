@@ -16,7 +16,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "human/widgets/surface.h"
+#include "surface.h"
 
 namespace human::widgets {
 namespace {

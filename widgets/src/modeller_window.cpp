@@ -4,7 +4,7 @@
 
 #include "human/editor.h"
 #include "human/io.h"
-#include "human/widgets/png_output.h"
+#include "png_output.h"
 #include "human/widgets/vtkHumanModellerStyle.h"
 
 namespace human::widgets {

@@ -1,4 +1,4 @@
-#include "human/widgets/png_output.h"
+#include "png_output.h"
 
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>

@@ -1,6 +1,7 @@
-#include "human/widgets/polydata.h"
+#include "polydata.h"
 
 #include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -11,6 +12,16 @@
 #include <stdexcept>
 
 namespace human::widgets {
+namespace {
+
+template <typename T>
+void writePositions(T* out, const human::Mesh& mesh) {
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    for (int k = 0; k < 3; ++k) out[3 * i + k] = static_cast<T>(mesh.positions[i][k]);
+  }
+}
+
+}  // namespace
 
 vtkSmartPointer<vtkPolyData> toPolyData(const human::Mesh& mesh) {
   const vtkIdType n = static_cast<vtkIdType>(mesh.positions.size());
@@ -67,6 +78,37 @@ vtkSmartPointer<vtkPolyData> toPolyData(const human::Mesh& mesh) {
   poly->GetPointData()->SetTCoords(uv);
   poly->GetPointData()->AddArray(segment);
   return poly;
+}
+
+bool updatePolyData(vtkPolyData* poly, const human::Mesh& mesh) {
+  vtkPoints* points = poly->GetPoints();
+  auto* normals = vtkFloatArray::SafeDownCast(poly->GetPointData()->GetNormals());
+  const vtkIdType n = static_cast<vtkIdType>(mesh.positions.size());
+  vtkCellArray* polys = poly->GetPolys();
+  const bool same = points && normals && points->GetNumberOfPoints() == n &&
+                    normals->GetNumberOfTuples() == n &&
+                    mesh.normals.size() == mesh.positions.size() && polys &&
+                    polys->GetNumberOfCells() == static_cast<vtkIdType>(mesh.triangles.size());
+  if (!same) {
+    poly->ShallowCopy(toPolyData(mesh));
+    return true;
+  }
+  if (auto* d = vtkDoubleArray::SafeDownCast(points->GetData())) {
+    writePositions(d->GetPointer(0), mesh);
+  } else if (auto* f = vtkFloatArray::SafeDownCast(points->GetData())) {
+    writePositions(f->GetPointer(0), mesh);
+  } else {
+    for (vtkIdType i = 0; i < n; ++i) points->SetPoint(i, mesh.positions[i].data());
+  }
+  float* q = normals->GetPointer(0);
+  for (vtkIdType i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) q[3 * i + k] = static_cast<float>(mesh.normals[i][k]);
+  }
+  points->GetData()->Modified();
+  points->Modified();
+  normals->Modified();
+  poly->Modified();
+  return false;
 }
 
 }  // namespace human::widgets

@@ -21,9 +21,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "human/widgets/png_output.h"
-#include "human/widgets/polydata.h"
-#include "human/widgets/surface.h"
+#include "png_output.h"
+#include "polydata.h"
+#include "surface.h"
 
 namespace human::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "human/widgets/skeleton.h"
+#include "skeleton.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

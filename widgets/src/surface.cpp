@@ -1,4 +1,4 @@
-#include "human/widgets/surface.h"
+#include "surface.h"
 
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>

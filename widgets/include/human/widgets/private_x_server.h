@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace human::app {
+namespace human::widgets {
 
 /// Xvfb could not be started (not installed, failed, or too slow to come up).
 class XServerError : public std::runtime_error {
@@ -26,8 +26,8 @@ class PrivateXServer {
   /// True when DISPLAY is unset or empty, i.e. rendering needs a server of our own.
   static bool needed();
 
-  /// Starts a server whose screen is at least width x height (24-bit). With `verbose` the
-  /// server's pid and display go to stderr, and Xvfb's own messages are not silenced.
+  /// Starts a server whose screen is at least width x height (24-bit). With `verbose` Xvfb's
+  /// own messages are not silenced; its pid and display are logged at LogLevel::Detail.
   PrivateXServer(int width, int height, bool verbose);
   ~PrivateXServer();
   PrivateXServer(const PrivateXServer&) = delete;
@@ -44,8 +44,7 @@ class PrivateXServer {
   std::string display_;
   std::string authFile_;
   std::optional<std::string> oldXauthority_;
-  bool verbose_;
   bool handlers_ = false;
 };
 
-}  // namespace human::app
+}  // namespace human::widgets

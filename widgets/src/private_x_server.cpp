@@ -1,4 +1,4 @@
-#include "private_x_server.h"
+#include "human/widgets/private_x_server.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -18,7 +18,9 @@
 #include <thread>
 #include <vector>
 
-namespace human::app {
+#include "human/log.h"
+
+namespace human::widgets {
 namespace {
 
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
@@ -177,7 +179,7 @@ bool PrivateXServer::needed() {
   return display == nullptr || display[0] == '\0';
 }
 
-PrivateXServer::PrivateXServer(int width, int height, bool verbose) : verbose_(verbose) {
+PrivateXServer::PrivateXServer(int width, int height, bool verbose) {
   if (gServerPid != 0) throw XServerError("a private X server is already running");
   const std::string xvfb = findInPath("Xvfb");
   if (xvfb.empty()) {
@@ -302,10 +304,8 @@ PrivateXServer::PrivateXServer(int width, int height, bool verbose) : verbose_(v
   if (const char* old = std::getenv("XAUTHORITY")) oldXauthority_ = old;
   setenv("DISPLAY", display_.c_str(), 1);
   setenv("XAUTHORITY", authFile_.c_str(), 1);
-  if (verbose_) {
-    std::fprintf(stderr, "human: started Xvfb pid %d on display %s, cookie in %s\n",
-                 static_cast<int>(pid_), display_.c_str(), authFile_.c_str());
-  }
+  log(LogLevel::Detail, "started Xvfb pid %d on display %s, cookie in %s", static_cast<int>(pid_),
+      display_.c_str(), authFile_.c_str());
 }
 
 PrivateXServer::~PrivateXServer() { stop(); }
@@ -325,7 +325,7 @@ void PrivateXServer::stop() noexcept {
       kill(pid_, SIGKILL);
       reap(pid_);
     }
-    if (verbose_) std::fprintf(stderr, "human: stopped Xvfb pid %d\n", static_cast<int>(pid_));
+    log(LogLevel::Detail, "stopped Xvfb pid %d", static_cast<int>(pid_));
     pid_ = -1;
   }
   gServerPid = 0;
@@ -349,4 +349,4 @@ void PrivateXServer::stop() noexcept {
   }
 }
 
-}  // namespace human::app
+}  // namespace human::widgets
