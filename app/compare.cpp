@@ -88,95 +88,73 @@ std::vector<double> distancesTo(const Mesh& mesh, const Mesh& reference, int cha
   return d;
 }
 
-}  // namespace
+// The three surfaces side by side, coloured by their distance from the cardinal one.
+void renderImage(const CompareArgs& args, const Body& body, const std::vector<Surface>& s) {
+  const Mesh& card = *s[0].mesh;
+  const int chains = static_cast<int>(body.chains().size());
+  widgets::SideBySideOptions o;
+  o.width = args.size.width;
+  o.height = args.size.height;
+  o.view = args.view.view;
+  std::vector<widgets::SideBySidePanel> panels(3);
+  panels[0] = {&card, "cardinal (thesis 4.1)\nthrough every control point", {}};
+  panels[1] = {s[1].mesh,
+               "Catmull-Clark limit of the same net (OpenSubdiv)\ncontrol points off by up to " +
+                   mm(s[1].c.controlPointsAll.max) + " mm",
+               distancesTo(*s[1].mesh, card, chains)};
+  panels[2] = {s[2].mesh,
+               "Catmull-Clark, cage solved to interpolate\nup to " + mm(s[2].c.toReferenceAll.max) +
+                   " mm from the cardinal surface",
+               distancesTo(*s[2].mesh, card, chains)};
+  double top = 0;
+  for (double d : panels[1].distances) top = std::max(top, d);
+  o.distanceMax = top <= 10 ? std::max(1.0, std::ceil(top)) : 5 * std::ceil(top / 5);
+  std::optional<widgets::PrivateXServer> xserver;
+  if (widgets::PrivateXServer::needed()) {
+    xserver.emplace(args.size.width, args.size.height, logs(LogLevel::Detail));
+  }
+  widgets::renderSideBySide(body, panels, o, args.image);
+}
 
-int runCompare(const CompareArgs& args) {
-  const Body body = loadModel(args.model, args.poses);
-  const int repeat = std::max(args.repeat, 1);
+void printJson(const CompareArgs& args, const Body& body, const std::vector<Surface>& s,
+               int repeat) {
+  const Mesh& card = *s[0].mesh;
+  const size_t vertices = card.positions.size();
+  nlohmann::ordered_json j;
+  j["file"] = args.model;
+  j["name"] = body.name;
+  j["samples"] = args.samples;
+  j["vertices"] = vertices;
+  j["triangles"] = card.triangles.size();
+  j["units"] = "m, m^2, m^3, s";
+  for (const Surface& x : s) {
+    nlohmann::ordered_json e;
+    e["controlPoints"] = toJson(x.c.controlPointsAll);
+    e["toCardinal"] = toJson(x.c.toReferenceAll);
+    e["area"] = x.c.area;
+    e["volume"] = x.c.volume;
+    e["seconds"] = {{"first", x.t.first}, {"median", x.t.median}, {"runs", repeat}};
+    if (x.smoothing != Smoothing::Cardinal) e["seconds"]["topology"] = x.t.topology;
+    if (x.smoothing == Smoothing::SubdivisionInterpolating) e["seconds"]["solve"] = x.t.solve;
+    e["segments"] = nlohmann::ordered_json::array();
+    for (int k = 0; k < body.size(); ++k) {
+      e["segments"].push_back({{"name", body.segment(k).name},
+                               {"controlPoints", toJson(x.c.controlPoints[k])},
+                               {"toCardinal", toJson(x.c.toReference[k])},
+                               {"area", x.c.measures[k].area},
+                               {"volume", x.c.measures[k].volume}});
+    }
+    j["surfaces"][smoothingName(x.smoothing)] = e;
+  }
+  std::cout << j.dump(2) << "\n";
+}
 
-  Tessellator cardinal(args.samples);
-  SubdivisionSurface approx(args.samples, false), interp(args.samples, true);
-  std::vector<Surface> s = {
-      {Smoothing::Cardinal, "cardinal", nullptr, {}, {}},
-      {Smoothing::Subdivision, "subdivision", nullptr, {}, {}},
-      {Smoothing::SubdivisionInterpolating, "interpolating", nullptr, {}, {}},
-  };
-  s[0].t = time(repeat, [&] { s[0].mesh = &cardinal.build(body); });
-  s[1].t = time(repeat, [&] { s[1].mesh = &approx.build(body); });
-  std::vector<double> solves;
-  s[2].t = time(repeat, [&] {
-    s[2].mesh = &interp.build(body);
-    solves.push_back(interp.stats().solveSeconds);
-  });
-  // The first build of each subdivision surface made its topology; later ones reused it.
-  s[1].t.topology = approx.stats().topologySeconds;
-  s[2].t.topology = interp.stats().topologySeconds;
-  s[2].t.solve = median(solves);
-  for (Surface& x : s) x.c = compareSurfaces(body, *x.mesh, *s[0].mesh);
-
+// The table: one row a segment, then the whole figure.
+void printTable(const CompareArgs& args, const Body& body, const std::vector<Surface>& s) {
   const Mesh& card = *s[0].mesh;
   const size_t vertices = card.positions.size();
   const std::string name = body.name.empty() ? "(unnamed)" : body.name;
   const std::string file = std::filesystem::path(args.model).filename().string();
-
-  if (!args.image.empty()) {
-    const int chains = static_cast<int>(body.chains().size());
-    widgets::SideBySideOptions o;
-    o.width = args.size.width;
-    o.height = args.size.height;
-    o.view = args.view.view;
-    std::vector<widgets::SideBySidePanel> panels(3);
-    panels[0] = {&card, "cardinal (thesis 4.1)\nthrough every control point", {}};
-    panels[1] = {s[1].mesh,
-                 "Catmull-Clark limit of the same net (OpenSubdiv)\ncontrol points off by up to " +
-                     mm(s[1].c.controlPointsAll.max) + " mm",
-                 distancesTo(*s[1].mesh, card, chains)};
-    panels[2] = {s[2].mesh,
-                 "Catmull-Clark, cage solved to interpolate\nup to " +
-                     mm(s[2].c.toReferenceAll.max) + " mm from the cardinal surface",
-                 distancesTo(*s[2].mesh, card, chains)};
-    double top = 0;
-    for (double d : panels[1].distances) top = std::max(top, d);
-    o.distanceMax = top <= 10 ? std::max(1.0, std::ceil(top)) : 5 * std::ceil(top / 5);
-    std::optional<widgets::PrivateXServer> xserver;
-    if (widgets::PrivateXServer::needed()) {
-      xserver.emplace(args.size.width, args.size.height, logs(LogLevel::Detail));
-    }
-    widgets::renderSideBySide(body, panels, o, args.image);
-  }
-
-  if (args.json) {
-    nlohmann::ordered_json j;
-    j["file"] = args.model;
-    j["name"] = body.name;
-    j["samples"] = args.samples;
-    j["vertices"] = vertices;
-    j["triangles"] = card.triangles.size();
-    j["units"] = "m, m^2, m^3, s";
-    for (const Surface& x : s) {
-      nlohmann::ordered_json e;
-      e["controlPoints"] = toJson(x.c.controlPointsAll);
-      e["toCardinal"] = toJson(x.c.toReferenceAll);
-      e["area"] = x.c.area;
-      e["volume"] = x.c.volume;
-      e["seconds"] = {{"first", x.t.first}, {"median", x.t.median}, {"runs", repeat}};
-      if (x.smoothing != Smoothing::Cardinal) e["seconds"]["topology"] = x.t.topology;
-      if (x.smoothing == Smoothing::SubdivisionInterpolating) e["seconds"]["solve"] = x.t.solve;
-      e["segments"] = nlohmann::ordered_json::array();
-      for (int k = 0; k < body.size(); ++k) {
-        e["segments"].push_back({{"name", body.segment(k).name},
-                                 {"controlPoints", toJson(x.c.controlPoints[k])},
-                                 {"toCardinal", toJson(x.c.toReference[k])},
-                                 {"area", x.c.measures[k].area},
-                                 {"volume", x.c.measures[k].volume}});
-      }
-      j["surfaces"][smoothingName(x.smoothing)] = e;
-    }
-    std::cout << j.dump(2) << "\n";
-    return kOk;
-  }
-
-  // The table: one row a segment, then the whole figure.
   const std::vector<std::string> head = {"segment",
                                          "ctrl card",
                                          "ctrl subd max/rms",
@@ -255,7 +233,10 @@ int runCompare(const CompareArgs& args) {
     line(head);
     for (const auto& r : rows) line(r);
   }
+}
 
+void printTimes(const CompareArgs& args, const std::vector<Surface>& s, int repeat) {
+  const size_t vertices = s[0].mesh->positions.size();
   const double base = s[0].t.median;
   std::printf(
       "\n%sTime to make each surface at equal vertex count (%zu vertices), median of %d "
@@ -289,6 +270,41 @@ int runCompare(const CompareArgs& args) {
                   per.c_str(), ratio.c_str(), once.c_str());
     }
   }
+}
+
+}  // namespace
+
+int runCompare(const CompareArgs& args) {
+  const Body body = loadModel(args.model, args.poses);
+  const int repeat = std::max(args.repeat, 1);
+
+  Tessellator cardinal(args.samples);
+  SubdivisionSurface approx(args.samples, false), interp(args.samples, true);
+  std::vector<Surface> s = {
+      {Smoothing::Cardinal, "cardinal", nullptr, {}, {}},
+      {Smoothing::Subdivision, "subdivision", nullptr, {}, {}},
+      {Smoothing::SubdivisionInterpolating, "interpolating", nullptr, {}, {}},
+  };
+  s[0].t = time(repeat, [&] { s[0].mesh = &cardinal.build(body); });
+  s[1].t = time(repeat, [&] { s[1].mesh = &approx.build(body); });
+  std::vector<double> solves;
+  s[2].t = time(repeat, [&] {
+    s[2].mesh = &interp.build(body);
+    solves.push_back(interp.stats().solveSeconds);
+  });
+  // The first build of each subdivision surface made its topology; later ones reused it.
+  s[1].t.topology = approx.stats().topologySeconds;
+  s[2].t.topology = interp.stats().topologySeconds;
+  s[2].t.solve = median(solves);
+  for (Surface& x : s) x.c = compareSurfaces(body, *x.mesh, *s[0].mesh);
+
+  if (!args.image.empty()) renderImage(args, body, s);
+  if (args.json) {
+    printJson(args, body, s, repeat);
+    return kOk;
+  }
+  printTable(args, body, s);
+  printTimes(args, s, repeat);
   return kOk;
 }
 

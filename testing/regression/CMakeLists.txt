@@ -12,10 +12,11 @@ target_link_libraries(human_image_compare PRIVATE human_widgets CLI11::CLI11)
 
 # Unit checks of the widgets that need no X server (nothing is rendered).
 find_package(GTest REQUIRED)
-add_executable(human_widgets_tests widgets_test.cpp)
+add_executable(human_widgets_tests widgets_test.cpp model_load_test.cpp)
 target_link_libraries(human_widgets_tests PRIVATE human_widgets_private GTest::gtest
                                                   GTest::gtest_main)
-target_compile_definitions(human_widgets_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
+target_compile_definitions(human_widgets_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}"
+                                                      HUMAN_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(human_widgets_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS "regression;widgets")

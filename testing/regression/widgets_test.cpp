@@ -8,6 +8,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkRenderWindow.h>
 #include <vtkRendererCollection.h>
 
@@ -17,10 +18,11 @@
 
 #include "human/io.h"
 #include "human/tessellate.h"
-#include "polydata.h"
-#include "skeleton.h"
+#include "human/widgets/grid_colour.h"
 #include "human/widgets/view.h"
 #include "human/widgets/view_layout.h"
+#include "polydata.h"
+#include "skeleton.h"
 
 namespace hw = human::widgets;
 using hw::View;
@@ -238,4 +240,55 @@ TEST_F(LayoutTest, EveryViewShowsTheWholeBoxWithASmallMargin) {
     }
     EXPECT_GT(extent, 0.85) << hw::viewLabel(v) << ": the box should nearly fill the view";
   }
+}
+
+TEST(UpdatePolyData, WritesPointsInPlaceWhileTheLayoutStaysAndRebuildsWhenItChanges) {
+  human::Mesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  mesh.uv = {{0, 0}, {1, 0}, {0, 1}};
+  mesh.segment = {0, 0, 0};
+  mesh.chainOfVertex = {0, 0, 0};
+  mesh.triangles = {{{0, 1, 2}}};
+  vtkSmartPointer<vtkPolyData> poly = hw::toPolyData(mesh);
+  vtkPoints* before = poly->GetPoints();
+
+  mesh.positions[1] = {2, 0, 0};
+  mesh.normals[2] = {0, 1, 0};
+  EXPECT_FALSE(hw::updatePolyData(poly, mesh));
+  EXPECT_EQ(poly->GetPoints(), before) << "the same layout must be updated in place";
+  double p[3];
+  poly->GetPoint(1, p);
+  EXPECT_EQ(p[0], 2);
+  EXPECT_FLOAT_EQ(poly->GetPointData()->GetNormals()->GetComponent(2, 1), 1.0f);
+
+  mesh.positions.push_back({1, 1, 0});
+  mesh.normals.push_back({0, 0, 1});
+  mesh.uv.push_back({1, 1});
+  mesh.segment.push_back(0);
+  mesh.chainOfVertex.push_back(0);
+  mesh.triangles.push_back({{1, 3, 2}});
+  EXPECT_TRUE(hw::updatePolyData(poly, mesh));
+  EXPECT_EQ(poly->GetNumberOfPoints(), 4);
+  EXPECT_EQ(poly->GetNumberOfPolys(), 2);
+}
+
+TEST(OnFrontHalf, SplitsASegmentByThePlaneThroughItsAxisFacingTheViewer) {
+  // A segment up the z axis, 1 long; FRONT looks along -y, so +y is the near side.
+  const Eigen::Isometry3d upright = Eigen::Isometry3d::Identity();
+  hw::GridCamera front;
+  front.direction = -Eigen::Vector3d::UnitY();
+  EXPECT_TRUE(hw::onFrontHalf({0, 0.1, 0.5}, upright, 1, front));
+  EXPECT_FALSE(hw::onFrontHalf({0, -0.1, 0.5}, upright, 1, front));
+  // Looking down the axis (TOP), the half nearer the eye is the upper half.
+  hw::GridCamera top;
+  top.direction = -Eigen::Vector3d::UnitZ();
+  EXPECT_TRUE(hw::onFrontHalf({0.1, 0, 0.8}, upright, 1, top));
+  EXPECT_FALSE(hw::onFrontHalf({0.1, 0, 0.2}, upright, 1, top));
+  // In perspective the eye's position decides: from +x, the +x side is near.
+  hw::GridCamera eye;
+  eye.parallel = false;
+  eye.eye = {5, 0, 0.5};
+  EXPECT_TRUE(hw::onFrontHalf({0.1, 0, 0.5}, upright, 1, eye));
+  EXPECT_FALSE(hw::onFrontHalf({-0.1, 0, 0.5}, upright, 1, eye));
 }
