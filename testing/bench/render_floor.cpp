@@ -3,7 +3,6 @@
 // times in the same single perspective view, lights and camera as `human render --view
 // perspective --no-skeleton` (the camera framing the whole range, as human's does), and written
 // through the same PNG path; no posture, tessellation or data update happens between frames.
-#include <vtkNew.h>
 #include <vtkRenderWindow.h>
 
 #include <algorithm>
@@ -15,10 +14,10 @@
 #include "human/io.h"
 #include "human/retarget.h"
 #include "human/tessellate.h"
+#include "human/widgets/view_layout.h"
 #include "png_output.h"
 #include "polydata.h"
 #include "surface.h"
-#include "human/widgets/view_layout.h"
 
 int main(int argc, char** argv) {
   int w = 0, h = 0, frames = 0;
@@ -45,10 +44,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(w, h);
+  vtkSmartPointer<vtkRenderWindow> window = human::widgets::offscreenWindow(w, h);
   human::widgets::ViewLayout layout(window);
   layout.setStripsVisible(false);
   layout.setLabelsVisible(false);

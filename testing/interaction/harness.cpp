@@ -1,7 +1,6 @@
 #include "harness.h"
 
 #include <vtkCommand.h>
-#include <vtkNew.h>
 
 #include <cstdlib>
 #include <filesystem>

@@ -1,7 +1,6 @@
 #include "human/widgets/frame_renderer.h"
 
 #include <vtkCellArray.h>
-#include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 
@@ -24,7 +23,7 @@ namespace human::widgets {
 
 struct FrameRenderer::Impl {
   FrameOptions options;
-  vtkNew<vtkRenderWindow> window;
+  vtkSmartPointer<vtkRenderWindow> window;
   std::unique_ptr<ViewLayout> layout;
   vtkSmartPointer<vtkPolyData> surface, skeleton;
   vtkSmartPointer<vtkActor> surfaceActor, skeletonActor;
@@ -73,9 +72,7 @@ FrameRenderer::FrameRenderer(const FrameOptions& options) : impl_(std::make_uniq
   Impl& d = *impl_;
   d.options = options;
   const RenderOptions& r = options.render;
-  d.window->SetOffScreenRendering(1);
-  d.window->SetMultiSamples(0);  // the same pixels on every run and every Mesa build
-  d.window->SetSize(r.width, r.height);
+  d.window = offscreenWindow(r.width, r.height);
   d.layout = std::make_unique<ViewLayout>(d.window);
   if (r.four) {
     d.layout->layout(4);

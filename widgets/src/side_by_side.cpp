@@ -109,10 +109,7 @@ void fit(vtkCamera* camera, const double b[6], const Eigen::Vector3d& dir,
 void renderSideBySide(const human::Body& body, const std::vector<SideBySidePanel>& panels,
                       const SideBySideOptions& options, const std::string& path) {
   if (panels.empty()) throw std::invalid_argument("renderSideBySide: no panels");
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);  // the same pixels on every run
-  window->SetSize(options.width, options.height);
+  vtkSmartPointer<vtkRenderWindow> window = offscreenWindow(options.width, options.height);
 
   vtkNew<vtkRenderer> backdrop;
   backdrop->SetBackground(kGap[0], kGap[1], kGap[2]);
