@@ -11,8 +11,10 @@ add_library(human_core
   src/digitized.cpp
   src/document.cpp
   src/json.cpp
+  src/log.cpp
   src/io.cpp
   src/mesh.cpp
+  src/model_load.cpp
   src/shapes.cpp
   src/shapes_io.cpp
   src/slots.cpp

@@ -31,10 +31,12 @@ add_library(human_widgets
   src/status_text.cpp
   src/frame_renderer.cpp
   src/grid.cpp
+  src/grid_colour.cpp
   src/image_compare.cpp
   src/mesh_writer.cpp
   src/png_output.cpp
   src/polydata.cpp
+  src/private_x_server.cpp
   src/popup_menu.cpp
   src/render.cpp
   src/side_by_side.cpp

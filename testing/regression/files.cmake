@@ -5,14 +5,12 @@ set(model ${HUMAN_DATA_DIR}/default.json)
 
 add_test(NAME render_posture_file_four
   COMMAND bash ${here}/render_compare.sh
-    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
-    ${model} ${out}/posture_stride.png ${here}/baselines/posture_stride.png
+    $<TARGET_FILE:human> ${model} ${out}/posture_stride.png ${here}/baselines/posture_stride.png
     --posture ${HUMAN_DATA_DIR}/postures/stride.json --view four --size 960x600)
 
 add_test(NAME render_bvh_frame_surface_and_grid
   COMMAND bash ${here}/render_compare.sh
-    $<TARGET_FILE:human> $<TARGET_FILE:human_image_compare>
-    ${model} ${out}/walk30_both.png ${here}/baselines/walk30_both.png
+    $<TARGET_FILE:human> ${model} ${out}/walk30_both.png ${here}/baselines/walk30_both.png
     --bvh ${walk} --frames 30 --both --view perspective --size 640x480 --quiet)
 
 add_test(NAME render_bvh_range_one_xvfb_progress_quiet

@@ -2,7 +2,7 @@
 
 #include <vtkNew.h>
 
-#include "human/widgets/png_output.h"
+#include "png_output.h"
 #include "modeller_window_parts.h"
 
 namespace human::widgets {

@@ -1,4 +1,4 @@
-#include "human/widgets/png_output.h"
+#include "png_output.h"
 
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
@@ -8,6 +8,14 @@
 #include "human/io.h"
 
 namespace human::widgets {
+
+vtkSmartPointer<vtkRenderWindow> offscreenWindow(int width, int height) {
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  return window;
+}
 
 void writePng(vtkRenderWindow* window, const std::string& path) {
   vtkNew<vtkWindowToImageFilter> grab;
