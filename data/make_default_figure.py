@@ -5,6 +5,11 @@ Joint positions follow the segment proportions of Winter, *Biomechanics and Moto
 Human Movement* (4th ed., Wiley 2009), figure 4.1 (after Drillis and Contini), as fractions of
 the stature H. Ring girths were chosen by eye to read as an adult in the four views. The right
 side is described here; the left side mirrors it (thesis 7.2). Run: python3 make_default_figure.py
+
+The file in data/ is this script's output normalised by libhuman's model writer (formatBody: two
+spaces of indent, numbers and angles in their shortest exact form): after running the script,
+load and save the file once through libhuman. The unit test
+ModelFile.DefaultFigureLoadsAndSavesToTheSameBytes fails until that is done.
 """
 import json
 import re

@@ -21,6 +21,7 @@ add_library(human_core
   src/read_file.cpp
   src/retarget.cpp
   src/tessellate.cpp
+  src/text_cursor.cpp
 )
 target_include_directories(human_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -42,8 +42,7 @@ add_library(human_widgets
 )
 target_include_directories(human_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(human_widgets PUBLIC human_core ${VTK_LIBRARIES})
-# The modeller: a key file in JSON; X11 to send the pointer back to the picked point.
-find_package(nlohmann_json 3 REQUIRED)
+# The modeller: X11 to send the pointer back to the picked point.
 find_package(X11 REQUIRED)
-target_link_libraries(human_widgets PRIVATE nlohmann_json::nlohmann_json X11::X11)
+target_link_libraries(human_widgets PRIVATE X11::X11)
 vtk_module_autoinit(TARGETS human_widgets MODULES ${VTK_LIBRARIES})

@@ -5,9 +5,10 @@
 #include <cstring>
 #include <sstream>
 
-#include "format_util.h"
-#include "human/io.h"
-#include "json_reader.h"
+#include "human/format.h"
+#include "human/read_file.h"
+#include "human/units.h"
+#include "text_cursor.h"
 
 namespace human {
 namespace {
@@ -48,48 +49,11 @@ bool channelOf(const std::string& s, BvhChannel& c) {
   return false;
 }
 
-// A decimal number as BVH writers print them: sign, digits, optional fraction and exponent.
-// strtod alone would also take "nan", "inf" and hexadecimal.
-bool isDecimal(const char* s, size_t n) {
-  size_t i = 0, digits = 0;
-  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-  while (i < n && s[i] >= '0' && s[i] <= '9') ++i, ++digits;
-  if (i < n && s[i] == '.') {
-    ++i;
-    while (i < n && s[i] >= '0' && s[i] <= '9') ++i, ++digits;
-  }
-  if (digits == 0) return false;
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-    size_t e = 0;
-    while (i < n && s[i] >= '0' && s[i] <= '9') ++i, ++e;
-    if (e == 0) return false;
-  }
-  return i == n;
-}
-
-// What a token looks like in a message: printable and short.
-std::string shown(const std::string& t) {
-  std::string out;
-  for (unsigned char c : t.substr(0, 24)) {
-    if (c >= 32 && c < 127) {
-      out += static_cast<char>(c);
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    }
-  }
-  if (t.size() > 24) out += "...";
-  return "'" + out + "'";
-}
+std::string shown(const std::string& t) { return shownToken(t); }
 
 class Lexer {
  public:
-  Lexer(const std::string& text, const std::string& name) : s_(text), name_(name) {
-    if (s_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;  // a UTF-8 byte order mark
-  }
+  Lexer(const std::string& text, const std::string& name) : c_(text, name) {}
 
   struct Token {
     std::string text;
@@ -99,39 +63,33 @@ class Lexer {
 
   // The next whitespace-separated token; braces are tokens of their own.
   Token next() {
-    skipSpace();
+    c_.skipWhile(isBlank);
     Token t;
-    t.line = line_;
-    t.column = col_;
-    if (pos_ >= s_.size()) {
+    t.line = c_.line();
+    t.column = c_.column();
+    if (c_.atEnd()) {
       t.end = true;
       return t;
     }
-    if (s_[pos_] == '{' || s_[pos_] == '}') {
-      t.text = s_[pos_];
-      advance();
-      return t;
+    const size_t start = c_.pos();
+    if (c_.peek() == '{' || c_.peek() == '}') {
+      c_.advance();
+    } else {
+      c_.skipWhile([](char c) { return !isBlank(c) && c != '{' && c != '}'; });
     }
-    const size_t start = pos_;
-    while (pos_ < s_.size() && !isSpace(s_[pos_]) && s_[pos_] != '{' && s_[pos_] != '}') advance();
-    t.text = s_.substr(start, pos_ - start);
+    t.text = c_.since(start);
     return t;
   }
 
   [[noreturn]] void fail(const Token& t, const std::string& what) const {
-    throw ParseError(name_ + ":" + std::to_string(t.line) + ":" + std::to_string(t.column) + ": " +
-                     what);
+    c_.failAt(t.line, t.column, what);
   }
-  [[noreturn]] void failHere(const std::string& what) const {
-    throw ParseError(name_ + ":" + std::to_string(line_) + ":" + std::to_string(col_) + ": " +
-                     what);
-  }
+  [[noreturn]] void failHere(const std::string& what) const { c_.fail(what); }
+  std::string place(int line, int column) const { return c_.place(line, column); }
 
   double number(const Token& t, const char* what) const {
     if (t.end) fail(t, std::string("the file ends early; expected ") + what);
-    if (!isDecimal(t.text.data(), t.text.size())) {
-      fail(t, std::string("expected ") + what + ", found " + shown(t.text));
-    }
+    if (!isDecimal(t.text)) fail(t, std::string("expected ") + what + ", found " + shown(t.text));
     const double d = std::strtod(t.text.c_str(), nullptr);
     if (!std::isfinite(d)) fail(t, "the number " + shown(t.text) + " is too large");
     return d;
@@ -140,52 +98,27 @@ class Lexer {
   // Motion: reads the values of one line into `out`; returns false at the end of the file.
   // Blank lines are skipped. `lineOut`/`colOut` give where the line starts.
   bool motionLine(std::vector<double>& out, size_t& count, int& lineOut, int& colOut) {
+    c_.skipWhile(isBlank);
+    if (c_.atEnd()) return false;
+    lineOut = c_.line();
+    colOut = c_.column();
+    count = 0;
     for (;;) {
-      while (pos_ < s_.size() &&
-             (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\r' || s_[pos_] == '\n')) {
-        advance();
-      }
-      if (pos_ >= s_.size()) return false;
-      lineOut = line_;
-      colOut = col_;
-      count = 0;
-      while (pos_ < s_.size() && s_[pos_] != '\n') {
-        if (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\r') {
-          advance();
-          continue;
-        }
-        const size_t start = pos_;
-        Token t;
-        t.line = line_;
-        t.column = col_;
-        while (pos_ < s_.size() && !isSpace(s_[pos_])) advance();
-        t.text = s_.substr(start, pos_ - start);
-        out.push_back(number(t, "a channel value"));
-        ++count;
-      }
-      return true;
+      c_.skipWhile([](char c) { return c == ' ' || c == '\t' || c == '\r'; });
+      if (c_.atEnd() || c_.peek() == '\n') return true;
+      Token t;
+      t.line = c_.line();
+      t.column = c_.column();
+      const size_t start = c_.pos();
+      c_.skipWhile([](char c) { return !isBlank(c); });
+      t.text = c_.since(start);
+      out.push_back(number(t, "a channel value"));
+      ++count;
     }
   }
 
  private:
-  static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-  void advance() {
-    if (s_[pos_] == '\n') {
-      ++line_;
-      col_ = 1;
-    } else {
-      ++col_;
-    }
-    ++pos_;
-  }
-  void skipSpace() {
-    while (pos_ < s_.size() && isSpace(s_[pos_])) advance();
-  }
-
-  const std::string& s_;
-  const std::string& name_;
-  size_t pos_ = 0;
-  int line_ = 1, col_ = 1;
+  TextCursor c_;
 };
 
 void expectWord(Lexer& lx, const Lexer::Token& t, const char* word, const char* context) {
@@ -232,13 +165,13 @@ std::vector<Eigen::Isometry3d> Bvh::pose(int f) const {
           t.z() += x;
           break;
         case BvhChannel::Xrotation:
-          r = r * Eigen::AngleAxisd(x * M_PI / 180, Eigen::Vector3d::UnitX());
+          r = r * Eigen::AngleAxisd(radians(x), Eigen::Vector3d::UnitX());
           break;
         case BvhChannel::Yrotation:
-          r = r * Eigen::AngleAxisd(x * M_PI / 180, Eigen::Vector3d::UnitY());
+          r = r * Eigen::AngleAxisd(radians(x), Eigen::Vector3d::UnitY());
           break;
         case BvhChannel::Zrotation:
-          r = r * Eigen::AngleAxisd(x * M_PI / 180, Eigen::Vector3d::UnitZ());
+          r = r * Eigen::AngleAxisd(radians(x), Eigen::Vector3d::UnitZ());
           break;
       }
     }
@@ -382,14 +315,13 @@ Bvh parseBvh(const std::string& text, const std::string& name) {
   size_t count = 0;
   while (lx.motionLine(b.motion, count, line, col)) {
     if (read == b.frames) {
-      throw ParseError(name + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                       ": more frames than the " + std::to_string(b.frames) +
+      throw ParseError(lx.place(line, col) + "more frames than the " + std::to_string(b.frames) +
                        " that \"Frames:\" announces");
     }
     if (count != static_cast<size_t>(b.channels)) {
-      throw ParseError(name + ":" + std::to_string(line) + ":" + std::to_string(col) + ": frame " +
-                       std::to_string(read) + " has " + std::to_string(count) +
-                       " values; the hierarchy has " + std::to_string(b.channels) + " channels");
+      throw ParseError(lx.place(line, col) + "frame " + std::to_string(read) + " has " +
+                       std::to_string(count) + " values; the hierarchy has " +
+                       std::to_string(b.channels) + " channels");
     }
     ++read;
   }
@@ -401,7 +333,7 @@ Bvh parseBvh(const std::string& text, const std::string& name) {
 }
 
 Bvh loadBvh(const std::string& path) {
-  return parseBvh(json::readFile(path, kMaxBytes, "a BVH file"), path);
+  return parseBvh(readFile(path, kMaxBytes, "a BVH file"), path);
 }
 
 std::string formatBvh(const Bvh& b) {

@@ -4,14 +4,14 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "format_util.h"
-#include "human/io.h"
-#include "json_reader.h"
+#include "human/format.h"
+#include "human/read_file.h"
+#include "human/units.h"
+#include "text_cursor.h"
 
 namespace human {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
 constexpr size_t kMaxBytes = 16u << 20;
 constexpr size_t kMaxEntries = 1000, kMaxRings = 1000, kMaxNumbers = 2000;
 
@@ -21,57 +21,40 @@ struct Token {
   int line = 1, column = 1;
 };
 
+bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
 class Lexer {
  public:
-  Lexer(const std::string& s, const std::string& name) : s_(s), name_(name) {}
+  Lexer(const std::string& s, const std::string& name) : c_(s, name) {}
 
   Token next() {
     for (;;) {
-      while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) advance();
-      if (pos_ < s_.size() && s_[pos_] == ';') {
-        while (pos_ < s_.size() && s_[pos_] != '\n') advance();
-        continue;
-      }
-      break;
+      c_.skipWhile(isSpace);
+      if (c_.peek() != ';') break;
+      c_.skipWhile([](char c) { return c != '\n'; });
     }
     Token t;
-    t.line = line_;
-    t.column = col_;
-    if (pos_ >= s_.size()) return t;
-    if (s_[pos_] == '(' || s_[pos_] == ')') {
-      t.kind = s_[pos_] == '(' ? Token::Open : Token::Close;
-      t.text = s_[pos_];
-      advance();
-      return t;
+    t.line = c_.line();
+    t.column = c_.column();
+    if (c_.atEnd()) return t;
+    const size_t start = c_.pos();
+    if (c_.peek() == '(' || c_.peek() == ')') {
+      t.kind = c_.peek() == '(' ? Token::Open : Token::Close;
+      c_.advance();
+    } else {
+      t.kind = Token::Atom;
+      c_.skipWhile([](char c) { return !isSpace(c) && c != '(' && c != ')' && c != ';'; });
     }
-    t.kind = Token::Atom;
-    const size_t start = pos_;
-    while (pos_ < s_.size() && !std::isspace(static_cast<unsigned char>(s_[pos_])) &&
-           s_[pos_] != '(' && s_[pos_] != ')' && s_[pos_] != ';') {
-      advance();
-    }
-    t.text = s_.substr(start, pos_ - start);
+    t.text = c_.since(start);
     return t;
   }
 
   [[noreturn]] void fail(const Token& t, const std::string& what) const {
-    throw ParseError(name_ + ":" + std::to_string(t.line) + ":" + std::to_string(t.column) + ": " +
-                     what);
+    c_.failAt(t.line, t.column, what);
   }
 
   static std::string shown(const Token& t) {
-    if (t.kind == Token::End) return "the end of the file";
-    std::string out;
-    for (unsigned char c : t.text.substr(0, 24)) {
-      if (c >= 32 && c < 127) {
-        out += static_cast<char>(c);
-      } else {
-        char b[8];
-        std::snprintf(b, sizeof b, "\\x%02x", c);
-        out += b;
-      }
-    }
-    return "'" + out + (t.text.size() > 24 ? "...'" : "'");
+    return t.kind == Token::End ? "the end of the file" : shownToken(t.text);
   }
 
   void expect(const Token& t, Token::Kind k, const char* what) const {
@@ -79,44 +62,16 @@ class Lexer {
   }
 
   double number(const Token& t, const char* what) const {
-    if (t.kind != Token::Atom) fail(t, std::string("expected ") + what + ", found " + shown(t));
-    const std::string& x = t.text;
-    size_t i = (x[0] == '+' || x[0] == '-') ? 1 : 0, digits = 0;
-    while (i < x.size() && std::isdigit(static_cast<unsigned char>(x[i]))) ++i, ++digits;
-    if (i < x.size() && x[i] == '.') {
-      ++i;
-      while (i < x.size() && std::isdigit(static_cast<unsigned char>(x[i]))) ++i, ++digits;
-    }
-    if (digits > 0 && i < x.size() && (x[i] == 'e' || x[i] == 'E')) {
-      ++i;
-      if (i < x.size() && (x[i] == '+' || x[i] == '-')) ++i;
-      size_t e = 0;
-      while (i < x.size() && std::isdigit(static_cast<unsigned char>(x[i]))) ++i, ++e;
-      if (e == 0) digits = 0;
-    }
-    if (digits == 0 || i != x.size()) {
+    if (t.kind != Token::Atom || !isDecimal(t.text)) {
       fail(t, std::string("expected ") + what + ", found " + shown(t));
     }
-    const double d = std::strtod(x.c_str(), nullptr);
+    const double d = std::strtod(t.text.c_str(), nullptr);
     if (!std::isfinite(d)) fail(t, "the number " + shown(t) + " is too large");
     return d;
   }
 
  private:
-  void advance() {
-    if (s_[pos_] == '\n') {
-      ++line_;
-      col_ = 1;
-    } else {
-      ++col_;
-    }
-    ++pos_;
-  }
-
-  const std::string& s_;
-  const std::string& name_;
-  size_t pos_ = 0;
-  int line_ = 1, col_ = 1;
+  TextCursor c_;
 };
 
 }  // namespace
@@ -135,7 +90,7 @@ std::vector<DigitizedSegment> parseDigitized(const std::string& text, const std:
     if (id.kind != Token::Atom) lx.fail(id, "expected a segment_id, found " + Lexer::shown(id));
     d.segment = id.text;
     const char* names[] = {"rx (degrees)", "ry (degrees)", "rz (degrees)"};
-    for (int a = 0; a < 3; ++a) d.angles[a] = lx.number(lx.next(), names[a]) * kDeg;
+    for (int a = 0; a < 3; ++a) d.angles[a] = radians(lx.number(lx.next(), names[a]));
     lx.expect(lx.next(), Token::Open, "'(' to start the shape-description");
     for (Token r = lx.next();; r = lx.next()) {
       if (r.kind == Token::Close) break;  // "()" gives the posture alone
@@ -167,11 +122,15 @@ std::vector<DigitizedSegment> parseDigitized(const std::string& text, const std:
     lx.expect(lx.next(), Token::Close, "')' to end the segment");
     out.push_back(std::move(d));
   }
+  if (out.empty()) {
+    // Like every other reader: an empty file is an error, not an empty description.
+    lx.fail(lx.next(), "the file is empty; expected '(' to start a segment");
+  }
   return out;
 }
 
 std::vector<DigitizedSegment> loadDigitized(const std::string& path) {
-  return parseDigitized(json::readFile(path, kMaxBytes, "a digitized description"), path);
+  return parseDigitized(readFile(path, kMaxBytes, "a digitized description"), path);
 }
 
 void applyDigitized(Body& body, const std::vector<DigitizedSegment>& entries,

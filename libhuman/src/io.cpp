@@ -10,11 +10,11 @@
 #include <cstring>
 #include <sstream>
 
+#include "human/format.h"
 #include "json_reader.h"
 
 namespace human {
 
-using json::kDeg;
 using json::Reader;
 using json::Value;
 using Type = json::Value::Type;
@@ -23,6 +23,10 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 constexpr size_t kMaxSegments = 1000, kMaxRings = 1000;
+// The default figure is 25 KB; a densely digitized body (40 segments of 100 rings of 100 points,
+// about 25 bytes a point) is about 10 MB. 16 MiB holds every real model and keeps a wrong file
+// (a scan, a video) from being read whole.
+constexpr size_t kMaxBytes = 16u << 20;
 
 }  // namespace
 
@@ -31,22 +35,19 @@ Body parseBody(const std::string& text, const std::string& name,
   const Reader rd(name);
   const Value doc = json::parse(text, name);
   rd.expectType(doc, Type::Object, "the model file");
+  rd.header(doc, "human-model", kFormatVersion, "the model file");
   rd.allowOnly(doc,
                {"format", "version", "name", "units", "notes", "tension", "root", "segments",
                 "joint_shapes"},
                "the model file");
-  const Value& format = rd.require(doc, "format", "the model file");
-  if (format.type != Type::String || format.string != "human-model") {
-    rd.fail(format, "\"format\" must be \"human-model\"");
-  }
-  const Value& version = rd.require(doc, "version", "the model file");
-  if (version.type != Type::Number || version.number != kFormatVersion) {
-    rd.fail(version, "this program reads model format version " + std::to_string(kFormatVersion));
-  }
   Body body;
   if (const Value* n = doc.find("name")) {
     rd.expectType(*n, Type::String, "\"name\"");
     body.name = n->string;
+  }
+  if (const Value* n = doc.find("notes")) {
+    rd.expectType(*n, Type::Array, "\"notes\"");
+    for (const Value& s : n->items) body.notes.push_back(rd.string(s, "a note"));
   }
   body.tension = rd.numberOr(doc, "tension", 0.5, "the model's");
   if (body.tension <= 0) rd.fail(*doc.find("tension"), "\"tension\" must be positive");
@@ -55,7 +56,7 @@ Body parseBody(const std::string& text, const std::string& name,
     rd.allowOnly(*root, {"position", "rotation_deg"}, "\"root\"");
     body.root = Eigen::Isometry3d::Identity();
     body.root.translate(rd.vec3Or(*root, "position", "the root"));
-    body.root.rotate(jointRotation(rd.vec3Or(*root, "rotation_deg", "the root") * kDeg));
+    body.root.rotate(jointRotation(radians(rd.vec3Or(*root, "rotation_deg", "the root"))));
   }
   if (const Value* js = doc.find("joint_shapes")) {
     rd.expectType(*js, Type::Array, "\"joint_shapes\"");
@@ -125,8 +126,8 @@ Body parseBody(const std::string& text, const std::string& name,
     s.length = rd.number(rd.require(v, "length", what), what + " \"length\"");
     if (s.length < 0) rd.fail(*v.find("length"), what + " has a negative length");
     s.restOffset = rd.vec3Or(v, "rest_offset", what);
-    s.restRotation = rd.vec3Or(v, "rest_rotation_deg", what) * kDeg;
-    s.pose = rd.vec3Or(v, "pose_deg", what) * kDeg;
+    s.restRotation = radians(rd.vec3Or(v, "rest_rotation_deg", what));
+    s.pose = radians(rd.vec3Or(v, "pose_deg", what));
     poseValues.push_back(v.find("pose_deg"));
     if (const Value* lim = v.find("limits_deg")) {
       rd.expectType(*lim, Type::Object, what + " \"limits_deg\"");
@@ -140,7 +141,7 @@ Body parseBody(const std::string& text, const std::string& name,
         if (l->items.size() != 2) rd.fail(*l, lw + " must be [min, max]");
         const double lo = rd.number(l->items[0], lw), hi = rd.number(l->items[1], lw);
         if (lo > hi) rd.fail(*l, lw + " has min greater than max");
-        s.limits[a] = std::make_pair(lo * kDeg, hi * kDeg);
+        s.limits[a] = std::make_pair(radians(lo), radians(hi));
       }
     }
     if (const Value* m = v.find("mirror_of")) {
@@ -193,8 +194,8 @@ Body parseBody(const std::string& text, const std::string& name,
         char buf[160];
         std::snprintf(buf, sizeof buf, "%s %s of '%s' clamped from %g to %g degrees (its limit)",
                       rd.place(poseValues[i] ? *poseValues[i] : *places[i]).c_str(),
-                      axes[item.axis], body.segment(i).name.c_str(), item.requested / kDeg,
-                      item.applied / kDeg);
+                      axes[item.axis], body.segment(i).name.c_str(), degrees(item.requested),
+                      degrees(item.applied));
         warnings->push_back(buf);
       }
     }
@@ -203,32 +204,24 @@ Body parseBody(const std::string& text, const std::string& name,
 }
 
 Body loadBody(const std::string& path, std::vector<std::string>* warnings) {
-  return parseBody(json::readFile(path), path, warnings);
+  return parseBody(readFile(path, kMaxBytes, "a model file"), path, warnings);
 }
-
-namespace {
-
-std::string num(double d) { return json::formatNumber(d); }
-
-std::string vec(const Eigen::Vector3d& v, double scale = 1) {
-  return "[" + num(v.x() * scale) + ", " + num(v.y() * scale) + ", " + num(v.z() * scale) + "]";
-}
-
-}  // namespace
 
 std::string formatBody(const Body& body) {
   std::ostringstream o;
   o << "{\n  \"format\": \"human-model\",\n  \"version\": " << kFormatVersion << ",\n";
   o << "  \"name\": " << json::quote(body.name) << ",\n";
   o << "  \"units\": \"m\",\n";
-  o << "  \"tension\": " << num(body.tension) << ",\n";
-  // The root rotation is stored as angles; recover them from the matrix R_y R_x R_z.
-  const Eigen::Matrix3d r = body.root.linear();
-  const double rx = std::asin(std::clamp(-r(1, 2), -1.0, 1.0));
-  const double ry = std::atan2(r(0, 2), r(2, 2));
-  const double rz = std::atan2(r(1, 0), r(1, 1));
-  o << "  \"root\": {\"position\": " << vec(body.root.translation())
-    << ", \"rotation_deg\": " << vec(Eigen::Vector3d(rx, ry, rz), 1 / kDeg) << "},\n";
+  if (!body.notes.empty()) {
+    o << "  \"notes\": [";
+    for (size_t i = 0; i < body.notes.size(); ++i) {
+      o << (i ? ",\n    " : "\n    ") << json::quote(body.notes[i]);
+    }
+    o << "\n  ],\n";
+  }
+  o << "  \"tension\": " << formatNumber(body.tension) << ",\n";
+  o << "  \"root\": {\"position\": " << formatVector(body.root.translation())
+    << ", \"rotation_deg\": " << formatRotationDegrees(body.root.linear()) << "},\n";
   if (!body.jointShapes.empty()) {
     o << "  \"joint_shapes\": [";
     for (size_t i = 0; i < body.jointShapes.size(); ++i) {
@@ -248,16 +241,16 @@ std::string formatBody(const Body& body) {
     o << (i ? ",\n" : "\n") << "    {\n      \"name\": " << json::quote(s.name) << ",\n";
     o << "      \"parent\": "
       << (s.parent < 0 ? std::string("null") : json::quote(body.segment(s.parent).name)) << ",\n";
-    o << "      \"length\": " << num(s.length) << ",\n";
-    o << "      \"rest_offset\": " << vec(s.restOffset) << ",\n";
-    o << "      \"rest_rotation_deg\": " << vec(s.restRotation, 1 / kDeg) << ",\n";
-    o << "      \"pose_deg\": " << vec(s.pose, 1 / kDeg);
+    o << "      \"length\": " << formatNumber(s.length) << ",\n";
+    o << "      \"rest_offset\": " << formatVector(s.restOffset) << ",\n";
+    o << "      \"rest_rotation_deg\": " << formatDegreesVector(s.restRotation) << ",\n";
+    o << "      \"pose_deg\": " << formatDegreesVector(s.pose);
     bool anyLimit = false;
     static const char* axes[] = {"rx", "ry", "rz"};
     for (int a = 0; a < 3; ++a) {
       if (!s.limits[a]) continue;
       o << (anyLimit ? ", " : ",\n      \"limits_deg\": {") << "\"" << axes[a] << "\": ["
-        << num(s.limits[a]->first / kDeg) << ", " << num(s.limits[a]->second / kDeg) << "]";
+        << formatDegrees(s.limits[a]->first) << ", " << formatDegrees(s.limits[a]->second) << "]";
       anyLimit = true;
     }
     if (anyLimit) o << "}";

@@ -1,15 +1,11 @@
-#include "json.h"
+#include "human/json.h"
 
-#include <sys/stat.h>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 
-#include "human/io.h"
+#include "human/format.h"
 #include "json_reader.h"
+#include "text_cursor.h"
 
 namespace human::json {
 
@@ -42,47 +38,30 @@ namespace {
 
 class Parser {
  public:
-  Parser(const std::string& text, const std::string& name) : s_(text), name_(name) {}
+  Parser(const std::string& text, const std::string& name) : c_(text, name) {}
 
   Value document() {
     skipSpace();
-    if (pos_ >= s_.size()) fail("the file is empty; expected a JSON object");
+    if (c_.atEnd()) fail("the file is empty; expected a JSON object");
     Value v = value(0);
     skipSpace();
-    if (pos_ < s_.size()) fail("unexpected text after the end of the JSON document");
+    if (!c_.atEnd()) fail("unexpected text after the end of the JSON document");
     return v;
   }
 
  private:
-  const std::string& s_;
-  const std::string& name_;
-  size_t pos_ = 0;
-  int line_ = 1, col_ = 1;
+  TextCursor c_;
 
-  [[noreturn]] void fail(const std::string& what) const { failAt(line_, col_, what); }
+  [[noreturn]] void fail(const std::string& what) const { c_.fail(what); }
   [[noreturn]] void failAt(int line, int col, const std::string& what) const {
-    throw ParseError(name_ + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + what);
+    c_.failAt(line, col, what);
   }
-
-  char peek() const { return pos_ < s_.size() ? s_[pos_] : '\0'; }
-  void advance() {
-    if (s_[pos_] == '\n') {
-      ++line_;
-      col_ = 1;
-    } else {
-      ++col_;
-    }
-    ++pos_;
-  }
-  void skipSpace() {
-    while (pos_ < s_.size() &&
-           (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r')) {
-      advance();
-    }
-  }
+  char peek() const { return c_.peek(); }
+  void advance() { c_.advance(); }
+  void skipSpace() { c_.skipWhile(isBlank); }
   void expect(char c, const char* what) {
     if (peek() != c) {
-      if (pos_ >= s_.size()) fail(std::string("the file ends early; expected ") + what);
+      if (c_.atEnd()) fail(std::string("the file ends early; expected ") + what);
       fail(std::string("expected ") + what + ", found " + describe(peek()));
     }
     advance();
@@ -100,9 +79,9 @@ class Parser {
     if (depth > 64) fail("nesting deeper than 64 levels");
     skipSpace();
     Value v;
-    v.line = line_;
-    v.column = col_;
-    if (pos_ >= s_.size()) fail("the file ends early; expected a value");
+    v.line = c_.line();
+    v.column = c_.column();
+    if (c_.atEnd()) fail("the file ends early; expected a value");
     const char c = peek();
     if (c == '{') {
       v.type = Value::Type::Object;
@@ -114,9 +93,9 @@ class Parser {
       }
       for (;;) {
         skipSpace();
-        const int kl = line_, kc = col_;
+        const int kl = c_.line(), kc = c_.column();
         if (peek() != '"') {
-          if (pos_ >= s_.size()) fail("the file ends early inside an object");
+          if (c_.atEnd()) fail("the file ends early inside an object");
           fail("expected a member name in double quotes, found " + describe(peek()));
         }
         std::string key = string();
@@ -173,22 +152,21 @@ class Parser {
       return v;
     }
     if (word("null")) return v;
-    if (s_.compare(pos_, 3, "NaN") == 0 || s_.compare(pos_, 8, "Infinity") == 0) {
+    if (c_.at("NaN") || c_.at("Infinity")) {
       fail("NaN and Infinity are not numbers a model may hold");
     }
     fail("expected a value, found " + describe(c));
   }
 
   bool word(const char* w) {
-    const size_t n = std::char_traits<char>::length(w);
-    if (s_.compare(pos_, n, w) != 0) return false;
-    for (size_t i = 0; i < n; ++i) advance();
+    if (!c_.at(w)) return false;
+    for (const char* p = w; *p; ++p) advance();
     return true;
   }
 
   double number() {
-    const int l = line_, c = col_;
-    const size_t start = pos_;
+    const int l = c_.line(), c = c_.column();
+    const size_t start = c_.pos();
     if (peek() == '-') advance();
     if (peek() == '0') {
       advance();
@@ -208,7 +186,7 @@ class Parser {
       if (!(peek() >= '0' && peek() <= '9')) fail("a number needs digits in its exponent");
       while (peek() >= '0' && peek() <= '9') advance();
     }
-    const std::string token = s_.substr(start, pos_ - start);
+    const std::string token = c_.since(start);
     const double d = std::strtod(token.c_str(), nullptr);
     if (!std::isfinite(d)) failAt(l, c, "the number " + token + " is too large");
     return d;
@@ -218,7 +196,7 @@ class Parser {
     advance();  // opening quote
     std::string out;
     for (;;) {
-      if (pos_ >= s_.size()) fail("the file ends inside a string");
+      if (c_.atEnd()) fail("the file ends inside a string");
       const char c = peek();
       if (c == '"') {
         advance();
@@ -287,7 +265,7 @@ class Parser {
           break;
         }
         default:
-          if (pos_ >= s_.size()) fail("the file ends inside a string");
+          if (c_.atEnd()) fail("the file ends inside a string");
           fail("unknown escape \\" + std::string(1, e) + " in a string");
       }
       advance();
@@ -333,43 +311,10 @@ std::string quote(const std::string& s) {
   return out + "\"";
 }
 
-std::string readFile(const std::string& path) {
-  constexpr size_t kMaxFileBytes = 64u << 20;
-  struct stat st;
-  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw ParseError(path + ":1:1: is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path + ":1:1: cannot open the file: " + std::strerror(errno));
-  std::string text;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) {
-      throw ParseError(path + ":1:1: the file is larger than 64 MiB");
-    }
-  }
-  return text;
-}
-
-std::string formatNumber(double d) {
-  if (d == 0) return "0";  // also turns -0 into 0
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", d);
-  // Prefer the shortest form that reads back exactly.
-  for (int prec = 6; prec < 17; ++prec) {
-    char shorter[32];
-    std::snprintf(shorter, sizeof shorter, "%.*g", prec, d);
-    if (std::strtod(shorter, nullptr) == d) return shorter;
-  }
-  return buf;
-}
-
 std::string formatRing(const Ring& g) {
-  std::string o =
-      "{\"tz\": " + formatNumber(g.tz) + ", \"tilt_deg\": " + formatNumber(g.tilt / kDeg) +
-      ", \"twist_deg\": " + formatNumber(g.twist / kDeg) + ", \"sx\": " + formatNumber(g.sx) +
-      ", \"sy\": " + formatNumber(g.sy) + ",\n         \"points\": [";
+  std::string o = "{\"tz\": " + formatNumber(g.tz) + ", \"tilt_deg\": " + formatDegrees(g.tilt) +
+                  ", \"twist_deg\": " + formatDegrees(g.twist) + ", \"sx\": " + formatNumber(g.sx) +
+                  ", \"sy\": " + formatNumber(g.sy) + ",\n         \"points\": [";
   for (size_t j = 0; j < g.points.size(); ++j) {
     o += (j ? ", [" : "[") + formatNumber(g.points[j].x()) + ", " + formatNumber(g.points[j].y()) +
          "]";

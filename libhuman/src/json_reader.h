@@ -1,17 +1,18 @@
 // Helpers for reading the project's JSON formats with file:line:column messages.
 #pragma once
 
-#include <cmath>
 #include <initializer_list>
 #include <string>
 
 #include "human/body.h"
-#include "human/io.h"
-#include "json.h"
+#include "human/errors.h"
+#include "human/format.h"
+#include "human/json.h"
+#include "human/read_file.h"
+#include "human/units.h"
 
 namespace human::json {
 
-constexpr double kDeg = M_PI / 180;
 constexpr size_t kMaxPoints = 1000;
 
 using Type = Value::Type;
@@ -87,16 +88,20 @@ class Reader {
     expectType(v, Type::Bool, what);
     return v.boolean;
   }
-  /// Checks the "format" and "version" members of a document.
+  /// Checks the "format" and "version" members of a document; readers call it before any
+  /// other check, so that a file of another format or version is named as such.
   void header(const Value& doc, const char* format, int version, const std::string& what) const {
     const Value& f = require(doc, "format", what);
     if (f.type != Type::String || f.string != format) {
       fail(f, std::string("\"format\" must be \"") + format + "\"");
     }
     const Value& v = require(doc, "version", what);
-    if (v.type != Type::Number || v.number != version) {
-      fail(v, "this program reads " + std::string(format) + " format version " +
-                  std::to_string(version));
+    if (v.type != Type::Number) {
+      fail(v, std::string("\"version\" must be a number, not ") + typeName(v.type));
+    }
+    if (v.number != version) {
+      fail(v, "version " + formatNumber(v.number) + " is not supported (this program reads " +
+                  std::to_string(version) + ")");
     }
   }
 
@@ -109,8 +114,8 @@ inline Ring readRing(const Reader& rd, const Value& v, const std::string& what) 
   rd.allowOnly(v, {"tz", "tilt_deg", "twist_deg", "sx", "sy", "points"}, what);
   Ring r;
   r.tz = rd.numberOr(v, "tz", 0, what);
-  r.tilt = rd.numberOr(v, "tilt_deg", 0, what) * kDeg;
-  r.twist = rd.numberOr(v, "twist_deg", 0, what) * kDeg;
+  r.tilt = radians(rd.numberOr(v, "tilt_deg", 0, what));
+  r.twist = radians(rd.numberOr(v, "twist_deg", 0, what));
   r.sx = rd.numberOr(v, "sx", 1, what);
   r.sy = rd.numberOr(v, "sy", 1, what);
   if (r.sx < 0) rd.fail(*v.find("sx"), what + " \"sx\" must not be negative");
@@ -134,14 +139,7 @@ inline Ring readRing(const Reader& rd, const Value& v, const std::string& what) 
   return r;
 }
 
-/// Reads a whole file into memory, refusing anything over 64 MiB; throws ParseError.
-std::string readFile(const std::string& path);
-/// The same with a limit of `maxBytes`; messages call the file `what` ("a BVH file").
-std::string readFile(const std::string& path, size_t maxBytes, const char* what);
-
 /// A ring as the model file writes it: {"tz": .., "tilt_deg": .., ..., "points": [[x, y], ...]}.
 std::string formatRing(const Ring& r);
-/// The shortest decimal that reads back as the same double.
-std::string formatNumber(double d);
 
 }  // namespace human::json

@@ -5,8 +5,8 @@
 #include <cstring>
 #include <sstream>
 
-#include "format_util.h"
-#include "json.h"
+#include "human/format.h"
+#include "human/json.h"
 
 namespace human {
 namespace {

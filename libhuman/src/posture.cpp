@@ -3,13 +3,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "format_util.h"
+#include "human/format.h"
+#include "human/io.h"
 #include "json_reader.h"
 
 namespace human {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
 constexpr int kVersion = 1;
 constexpr size_t kMaxBytes = 1u << 20;  // a posture of 1000 joints is about 50 KB
 constexpr size_t kMaxJoints = 1000;
@@ -49,9 +49,9 @@ Posture parsePosture(const std::string& text, const std::string& name) {
   const json::Reader rd(name);
   const Value doc = json::parse(text, name);
   rd.expectType(doc, Type::Object, "the posture file");
+  rd.header(doc, "human-posture", kVersion, "the posture file");
   rd.allowOnly(doc, {"format", "version", "model", "notes", "clamp_to_limits", "root", "joints"},
                "the posture file");
-  rd.header(doc, "human-posture", kVersion, "the posture file");
   Posture p;
   p.source = name;
   if (const Value* m = doc.find("model")) p.model = rd.string(*m, "\"model\"");
@@ -67,8 +67,8 @@ Posture parsePosture(const std::string& text, const std::string& name) {
     rd.allowOnly(*root, {"position", "rotation_deg"}, "\"root\"");
     RootPlacement r;
     r.position = rd.vec3(rd.require(*root, "position", "\"root\""), "the root \"position\"");
-    r.angles =
-        rd.vec3(rd.require(*root, "rotation_deg", "\"root\""), "the root \"rotation_deg\"") * kDeg;
+    r.angles = radians(
+        rd.vec3(rd.require(*root, "rotation_deg", "\"root\""), "the root \"rotation_deg\""));
     p.root = r;
   }
   const Value& joints = rd.require(doc, "joints", "the posture file");
@@ -81,7 +81,7 @@ Posture parsePosture(const std::string& text, const std::string& name) {
     if (segment.empty()) rd.failAtKey(joints, i, "a joint has an empty segment name");
     Posture::Joint j;
     j.segment = segment;
-    j.angles = rd.vec3(angles, "the angles of '" + segment + "'") * kDeg;
+    j.angles = radians(rd.vec3(angles, "the angles of '" + segment + "'"));
     j.line = joints.keyPlaces[i].first;
     j.column = joints.keyPlaces[i].second;
     p.joints.push_back(std::move(j));
@@ -90,7 +90,7 @@ Posture parsePosture(const std::string& text, const std::string& name) {
 }
 
 Posture loadPosture(const std::string& path) {
-  return parsePosture(json::readFile(path, kMaxBytes, "a posture file"), path);
+  return parsePosture(readFile(path, kMaxBytes, "a posture file"), path);
 }
 
 std::string formatPosture(const Posture& p) {
@@ -161,8 +161,8 @@ void applyPosture(Body& body, const Posture& p, std::vector<std::string>* warnin
     for (const auto& item : rep.items) {
       char buf[200];
       std::snprintf(buf, sizeof buf, "%s%s of '%s' clamped from %g to %g degrees (its limit)",
-                    place(j).c_str(), axes[item.axis], j.segment.c_str(), item.requested / kDeg,
-                    item.applied / kDeg);
+                    place(j).c_str(), axes[item.axis], j.segment.c_str(), degrees(item.requested),
+                    degrees(item.applied));
       notes.push_back(buf);
     }
   }

@@ -1,31 +1,40 @@
+#include "human/read_file.h"
+
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 
-#include "json_reader.h"
+namespace human {
+namespace {
 
-namespace human::json {
+std::string sizeText(size_t bytes) {
+  if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
+  if (bytes >= 1024 && bytes % 1024 == 0) return std::to_string(bytes >> 10) + " KiB";
+  return std::to_string(bytes) + " bytes";
+}
+
+}  // namespace
 
 std::string readFile(const std::string& path, size_t maxBytes, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path + ":1:1: cannot open the file: " + std::strerror(errno));
   struct stat st;
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
     throw ParseError(path + ":1:1: is a directory, not " + what);
   }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path + ":1:1: cannot open the file: " + std::strerror(errno));
   std::string text;
   char buf[1 << 16];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<size_t>(in.gcount()));
     if (text.size() > maxBytes) {
-      throw ParseError(path + ":1:1: the file is larger than " + std::to_string(maxBytes >> 20) +
-                       " MiB; not " + what);
+      throw ParseError(path + ":1:1: the file is larger than " + sizeText(maxBytes) +
+                       ", the most " + what + " may be");
     }
   }
   if (in.bad()) throw ParseError(path + ":1:1: cannot read the file: " + std::strerror(errno));
   return text;
 }
 
-}  // namespace human::json
+}  // namespace human

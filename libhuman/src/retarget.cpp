@@ -3,13 +3,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "format_util.h"
+#include "human/format.h"
 #include "json_reader.h"
 
 namespace human {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
 constexpr int kVersion = 1;
 constexpr size_t kMaxBytes = 1u << 20;  // each JSON value costs about 130 bytes parsed
 constexpr size_t kMaxEntries = 10000;
@@ -170,7 +169,7 @@ BvhMap parseBvhMap(const std::string& text, const std::string& name) {
 }
 
 BvhMap loadBvhMap(const std::string& path) {
-  return parseBvhMap(json::readFile(path, kMaxBytes, "a BVH map file"), path);
+  return parseBvhMap(readFile(path, kMaxBytes, "a BVH map file"), path);
 }
 
 std::string formatBvhMap(const BvhMap& m) {
@@ -554,7 +553,7 @@ Bvh bvhFromPostures(const Body& body, const std::vector<Posture>& frames, double
       // The joint's rotation away from the rest pose, in BVH axes, relative to its parent's.
       g[s] = toBvh * (w[s].linear() * rest[s].linear().transpose()) * toBvh.transpose();
       const Eigen::Matrix3d local = seg.parent < 0 ? g[s] : g[seg.parent].transpose() * g[s];
-      const Eigen::Vector3d zxy = local.eulerAngles(2, 0, 1) / kDeg;
+      const Eigen::Vector3d zxy = degrees(local.eulerAngles(2, 0, 1));
       if (seg.parent < 0) {
         const Eigen::Vector3d t = cm * toBvh * w[s].translation();
         b.motion.insert(b.motion.end(), {t.x(), t.y(), t.z()});

@@ -1,6 +1,7 @@
 // The standard-shape file: docs/formats/shapes.md.
 #include <sstream>
 
+#include "human/format.h"
 #include "human/io.h"
 #include "human/shapes.h"
 #include "json_reader.h"
@@ -9,13 +10,15 @@ namespace human {
 
 namespace {
 
-using json::kDeg;
 using json::Reader;
 using json::Value;
 using Type = Value::Type;
 
 constexpr int kShapesVersion = 1;
 constexpr size_t kMaxStandards = 10000;
+// The knee's five standards take 16 KB; a joint studied over a fine grid of orientations in
+// several parameters stays well under this.
+constexpr size_t kMaxBytes = 16u << 20;
 
 // Appends one segment's rings to a state vector in shapeStateOf()'s layout.
 void appendRings(std::vector<double>& state, const std::vector<Ring>& rings) {
@@ -31,19 +34,11 @@ JointShapes parseJointShapes(const std::string& text, const std::string& name) {
   const Reader rd(name);
   const Value doc = json::parse(text, name);
   rd.expectType(doc, Type::Object, "the standard-shape file");
+  rd.header(doc, "human-shapes", kShapesVersion, "the standard-shape file");
   rd.allowOnly(doc,
                {"format", "version", "notes", "joint", "parent", "parameters", "interpolator",
                 "enabled", "ring_counts", "standards"},
                "the standard-shape file");
-  const Value& format = rd.require(doc, "format", "the standard-shape file");
-  if (format.type != Type::String || format.string != "human-shapes") {
-    rd.fail(format, "\"format\" must be \"human-shapes\"");
-  }
-  const Value& version = rd.require(doc, "version", "the standard-shape file");
-  if (version.type != Type::Number || version.number != kShapesVersion) {
-    rd.fail(version,
-            "this program reads standard-shape format version " + std::to_string(kShapesVersion));
-  }
   JointShapes js;
   const Value& joint = rd.require(doc, "joint", "the standard-shape file");
   rd.expectType(joint, Type::String, "\"joint\"");
@@ -103,7 +98,7 @@ JointShapes parseJointShapes(const std::string& text, const std::string& name) {
     }
     s.key.resize(key.items.size());
     for (size_t k = 0; k < key.items.size(); ++k) {
-      s.key[k] = rd.number(key.items[k], what + " key") * kDeg;
+      s.key[k] = radians(rd.number(key.items[k], what + " key"));
     }
     for (size_t j = 0; j < i; ++j) {
       if (js.standards[j].key == s.key) {
@@ -163,7 +158,7 @@ JointShapes parseJointShapes(const std::string& text, const std::string& name) {
 }
 
 JointShapes loadJointShapes(const std::string& path) {
-  return parseJointShapes(json::readFile(path), path);
+  return parseJointShapes(readFile(path, kMaxBytes, "a standard-shape file"), path);
 }
 
 std::string formatJointShapes(const JointShapes& js) {
@@ -184,7 +179,7 @@ std::string formatJointShapes(const JointShapes& js) {
     const StandardShape& s = js.standards[i];
     o << (i ? ",\n" : "\n") << "    {\"label\": " << json::quote(s.label) << ", \"key_deg\": [";
     for (int k = 0; k < s.key.size(); ++k) {
-      o << (k ? ", " : "") << json::formatNumber(s.key[k] / kDeg);
+      o << (k ? ", " : "") << formatDegrees(s.key[k]);
     }
     o << "],\n     \"segments\": [";
     size_t at = 0;

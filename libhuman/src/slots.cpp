@@ -2,50 +2,28 @@
 
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
+#include <mutex>
 #include <sstream>
 
-#include "human/io.h"
-#include "json.h"
+#include "human/format.h"
+#include "human/posture.h"
+#include "human/read_file.h"
+#include "json_reader.h"
 
 namespace human {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+// Slot files hold one model's posture or two segments' rings: a few hundred KB at most.
 constexpr size_t kMaxSlotBytes = 16u << 20;
 using json::Value;
 using Type = json::Value::Type;
 
-std::string num(double d) {
-  if (d == 0) return "0";
-  char buf[32];
-  for (int prec = 6; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, d);
-    if (std::strtod(buf, nullptr) == d) break;
-  }
-  return buf;
-}
-
-std::string vec3(const Eigen::Vector3d& v, double scale = 1) {
-  return "[" + num(v.x() * scale) + ", " + num(v.y() * scale) + ", " + num(v.z() * scale) + "]";
-}
-
-std::string rootJson(const Eigen::Isometry3d& root) {
-  // The rotation as its matrix, row by row, so that a saved placement reads back exactly.
-  std::string m;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m += (m.empty() ? "" : ", ") + num(root.linear()(r, c));
-  }
-  return "{\"position\": " + vec3(root.translation()) + ", \"rotation_matrix\": [" + m + "]}";
-}
-
-class Reader {
+// The reader of the slot formats before human-posture: old posture slots and shape slots.
+class SlotReader {
  public:
-  explicit Reader(std::string name) : name_(std::move(name)) {}
+  explicit SlotReader(std::string name) : name_(std::move(name)) {}
   [[noreturn]] void fail(const Value& v, const std::string& what) const {
     throw ParseError(name_ + ":" + std::to_string(v.line) + ":" + std::to_string(v.column) + ": " +
                      what);
@@ -98,8 +76,8 @@ class Reader {
     if (v.type != Type::Object) fail(v, "a ring is an object");
     Ring r;
     r.tz = number(member(v, "tz", Type::Number));
-    r.tilt = number(member(v, "tilt_deg", Type::Number)) * kDeg;
-    r.twist = number(member(v, "twist_deg", Type::Number)) * kDeg;
+    r.tilt = radians(number(member(v, "tilt_deg", Type::Number)));
+    r.twist = radians(number(member(v, "twist_deg", Type::Number)));
     r.sx = number(member(v, "sx", Type::Number));
     r.sy = number(member(v, "sy", Type::Number));
     const Value& pts = member(v, "points", Type::Array);
@@ -115,22 +93,13 @@ class Reader {
   std::string name_;
 };
 
-std::string ringJson(const Ring& r) {
-  std::string s = "{\"tz\": " + num(r.tz) + ", \"tilt_deg\": " + num(r.tilt / kDeg) +
-                  ", \"twist_deg\": " + num(r.twist / kDeg) + ", \"sx\": " + num(r.sx) +
-                  ", \"sy\": " + num(r.sy) + ", \"points\": [";
-  for (size_t j = 0; j < r.points.size(); ++j) {
-    s += (j ? ", [" : "[") + num(r.points[j].x()) + ", " + num(r.points[j].y()) + "]";
-  }
-  return s + "]}";
-}
-
 }  // namespace
 
 PostureSlot postureOf(const Body& body) {
   PostureSlot p;
   for (const Segment& s : body.segments()) p.poses[s.name] = s.pose;
   p.root = body.root;
+  p.model = body.name;
   return p;
 }
 
@@ -150,29 +119,24 @@ ShapeSlot shapeOf(const Body& body, int child) {
 }
 
 std::string formatPostureSlot(const PostureSlot& slot) {
-  std::ostringstream o;
-  o << "{\n  \"format\": \"human-posture-slot\",\n  \"version\": 1,\n  \"root\": "
-    << rootJson(slot.root) << ",\n  \"pose_deg\": {";
-  bool first = true;
-  for (const auto& [name, pose] : slot.poses) {
-    o << (first ? "\n    " : ",\n    ") << json::quote(name) << ": " << vec3(pose, 1 / kDeg);
-    first = false;
-  }
-  o << "\n  }\n}\n";
-  return o.str();
+  Posture p;
+  p.model = slot.model;
+  if (slot.setsRoot) p.root = RootPlacement::of(slot.root);
+  for (const auto& [name, angles] : slot.poses) p.joints.push_back({name, angles, 0, 0});
+  return formatPosture(p);
 }
 
 std::string formatShapeSlot(const ShapeSlot& slot) {
   std::ostringstream o;
   o << "{\n  \"format\": \"human-shape-slot\",\n  \"version\": 1,\n  \"child\": "
     << json::quote(slot.child) << ",\n  \"parent\": " << json::quote(slot.parent)
-    << ",\n  \"key_deg\": " << vec3(slot.key, 1 / kDeg)
-    << ",\n  \"parent_rz_deg\": " << num(slot.parentTwist / kDeg) << ",\n  \"rings\": {";
+    << ",\n  \"key_deg\": " << formatDegreesVector(slot.key)
+    << ",\n  \"parent_rz_deg\": " << formatDegrees(slot.parentTwist) << ",\n  \"rings\": {";
   bool first = true;
   for (const auto& [name, rings] : slot.rings) {
     o << (first ? "\n    " : ",\n    ") << json::quote(name) << ": [";
     for (size_t r = 0; r < rings.size(); ++r)
-      o << (r ? ",\n      " : "\n      ") << ringJson(rings[r]);
+      o << (r ? ",\n      " : "\n      ") << json::formatRing(rings[r]);
     o << "\n    ]";
     first = false;
   }
@@ -180,30 +144,58 @@ std::string formatShapeSlot(const ShapeSlot& slot) {
   return o.str();
 }
 
-PostureSlot parsePostureSlot(const std::string& text, const std::string& name) {
-  const Value doc = json::parse(text, name);
-  const Reader rd(name);
+namespace {
+
+PostureSlot parseOldPostureSlot(const Value& doc, const std::string& name) {
+  const SlotReader rd(name);
   rd.format(doc, "human-posture-slot");
   PostureSlot p;
   p.root = rd.root(rd.member(doc, "root", Type::Object));
   const Value& poses = rd.member(doc, "pose_deg", Type::Object);
   for (const auto& [segment, v] : poses.members) {
     const std::vector<double> a = rd.numbers(v, 3);
-    p.poses[segment] = Eigen::Vector3d(a[0], a[1], a[2]) * kDeg;
+    p.poses[segment] = radians(Eigen::Vector3d(a[0], a[1], a[2]));
+  }
+  p.notice = name +
+             ": an old posture slot file (human-posture-slot); it loads as before, and saving "
+             "into the slot writes a human-posture file";
+  static std::once_flag told;
+  std::call_once(told, [&] { std::fprintf(stderr, "human: %s\n", p.notice.c_str()); });
+  return p;
+}
+
+}  // namespace
+
+PostureSlot parsePostureSlot(const std::string& text, const std::string& name) {
+  const Value doc = json::parse(text, name);
+  const Value* format = doc.type == Type::Object ? doc.find("format") : nullptr;
+  if (format && format->type == Type::String && format->string == "human-posture-slot") {
+    return parseOldPostureSlot(doc, name);
+  }
+  const Posture posture = parsePosture(text, name);
+  PostureSlot p;
+  p.model = posture.model;
+  p.setsRoot = posture.root.has_value();
+  if (posture.root) p.root = posture.root->transform();
+  for (const Posture::Joint& j : posture.joints) {
+    if (!p.poses.emplace(j.segment, j.angles).second) {
+      throw ParseError(name + ":" + std::to_string(j.line) + ":" + std::to_string(j.column) +
+                       ": segment '" + j.segment + "' is listed twice");
+    }
   }
   return p;
 }
 
 ShapeSlot parseShapeSlot(const std::string& text, const std::string& name) {
   const Value doc = json::parse(text, name);
-  const Reader rd(name);
+  const SlotReader rd(name);
   rd.format(doc, "human-shape-slot");
   ShapeSlot s;
   s.child = rd.member(doc, "child", Type::String).string;
   s.parent = rd.member(doc, "parent", Type::String).string;
   const std::vector<double> k = rd.numbers(rd.member(doc, "key_deg", Type::Array), 3);
-  s.key = Eigen::Vector3d(k[0], k[1], k[2]) * kDeg;
-  s.parentTwist = rd.number(rd.member(doc, "parent_rz_deg", Type::Number)) * kDeg;
+  s.key = radians(Eigen::Vector3d(k[0], k[1], k[2]));
+  s.parentTwist = radians(rd.number(rd.member(doc, "parent_rz_deg", Type::Number)));
   const Value& rings = rd.member(doc, "rings", Type::Object);
   for (const auto& [segment, list] : rings.members) {
     if (list.type != Type::Array) rd.fail(list, "the rings of '" + segment + "' must be an array");
@@ -220,15 +212,7 @@ std::string slotPath(const std::string& dir, SlotKind kind, int number) {
 }
 
 std::string readSlotFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path + ":1:1: cannot open the file: " + std::strerror(errno));
-  std::string text;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxSlotBytes) throw ParseError(path + ":1:1: larger than 16 MiB");
-  }
-  return text;
+  return readFile(path, kMaxSlotBytes, "a slot file");
 }
 
 bool slotReadable(const std::string& path) { return access(path.c_str(), R_OK) == 0; }

@@ -3,7 +3,7 @@
 
 Each line of cases.txt is  FILE|KIND|MESSAGE  where KIND says which command reads the file
 (model: human info; posture: human export --posture; bvh: human bvh; map: human bvh --bvh-map;
-digitized: human digitized --read) and MESSAGE is the exact text "FILE:LINE:COLUMN: what is wrong" that
+digitized: human digitized --read; keys: human edit --keys FILE --help-keys) and MESSAGE is the exact text "FILE:LINE:COLUMN: what is wrong" that
 the command must print, with exit code 2. names.txt lists the file names alone, for CMake. Run: python3 make_cases.py (writes beside
 itself).
 """
@@ -50,7 +50,10 @@ add("model_wrong_format.json", "model", model(head=['  "format": "human-posture"
     '"format" must be "human-model"')
 add("model_wrong_version.json", "model", model(head=['  "format": "human-model",',
                                                    '  "version": 7,']), 3, 14,
-    "this program reads model format version 1")
+    "version 7 is not supported (this program reads 1)")
+# A later version may lack members this one needs: the version is named first.
+add("model_version_999.json", "model", '{\n  "format": "human-model",\n  "version": 999\n}\n', 3, 14,
+    "version 999 is not supported (this program reads 1)")
 add("model_unknown_parent.json", "model", model().replace('"parent": "thigh"', '"parent": "femur"'),
     8, 33, "segment 'shank': its parent 'femur' is not defined before it (parents come first; no cycles)")
 add("model_cycle.json", "model", model([
@@ -228,6 +231,9 @@ add("map_no_joints.json", "map", '{"format": "human-bvh-map", "version": 1, "joi
 SQ = "(0.1 0 0 0.1 -0.1 0 0 -0.1)"
 add("digitized_unknown_segment.dig", "digitized", "(right_femur 10 0 0 ())\n", 1, 1,
     "segment 'right_femur' is not in the model")
+add("digitized_empty.dig", "digitized", "", 1, 1, "the file is empty; expected '(' to start a segment")
+add("digitized_only_comments.dig", "digitized", "; a header and nothing else\n", 2, 1,
+    "the file is empty; expected '(' to start a segment")
 add("digitized_unclosed.dig", "digitized", "(right_thigh 10 0 0\n  (ring1 0 %s)\n" % SQ, 3, 1,
     "expected ')' to end the segment, found the end of the file")
 add("digitized_wrong_ring_label.dig", "digitized",
@@ -243,6 +249,41 @@ add("digitized_binary_garbage.dig", "digitized", bytes([0x89, 0x50, 0x4e, 0x47])
 add("digitized_point_count_mismatch.dig", "digitized", "(right_hand 0 0 0\n  (ring1 0 %s\n   ring2 0.1 %s))\n" % (SQ, SQ),
     1, 1, "segment 'right_hand': ring 0 has 4 points but the other rings of its chain (from "
     "'right_clavicle') have 6")
+
+# ---- encodings: a UTF-8 byte-order mark is skipped (positions count after it), UTF-16 is named
+BOM = b"\xef\xbb\xbf"
+UTF16_LE = "the file is UTF-16 (little-endian); save it as UTF-8"
+UTF16_BE = "the file is UTF-16 (big-endian); save it as UTF-8"
+add("model_utf16.json", "model", model().encode("utf-16"), 1, 1, UTF16_LE, binary=True)
+add("model_utf16_no_bom.json", "model", model().encode("utf-16-be"), 1, 1, UTF16_BE, binary=True)
+add("model_bom_unknown_parent.json", "model",
+    BOM + model().replace('"parent": "thigh"', '"parent": "femur"').encode(), 8, 33,
+    "segment 'shank': its parent 'femur' is not defined before it (parents come first; no cycles)",
+    binary=True)
+add("posture_utf16.json", "posture", b"\xfe\xff" + P.encode("utf-16-be"), 1, 1, UTF16_BE,
+    binary=True)
+add("posture_bom_unknown_segment.json", "posture",
+    BOM + P.replace('"right_thigh"', '"right_femur"').encode(), 6, 5,
+    "segment 'right_femur' is not in the model 'default figure'", binary=True)
+add("bvh_utf16.bvh", "bvh", bvh().encode("utf-16"), 1, 1, UTF16_LE, binary=True)
+add("bvh_bom_zero_frame_time.bvh", "bvh", BOM + bvh(frame_time="0").encode(), 18, 13,
+    "the frame time must be positive", binary=True)
+add("map_utf16.json", "map",
+    '{"format": "human-bvh-map", "version": 1, "joints": []}\n'.encode("utf-16"), 1, 1, UTF16_LE,
+    binary=True)
+add("map_bom_no_joints.json", "map",
+    BOM + b'{"format": "human-bvh-map", "version": 1, "joints": []}\n', 1, 53,
+    "the map lists no joints", binary=True)
+add("digitized_utf16.dig", "digitized", "(right_thigh 10 0 0 ())\n".encode("utf-16-le"), 1, 1,
+    UTF16_LE, binary=True)
+add("digitized_bom_unknown_segment.dig", "digitized", BOM + b"(right_femur 0 0 0 ())\n", 1, 1,
+    "segment 'right_femur' is not in the model", binary=True)
+add("keys_utf16.json", "keys", '{"bindings": {"x": "edit.undo"}}\n'.encode("utf-16"), 1, 1,
+    UTF16_LE, binary=True)
+add("keys_bom_unknown_command.json", "keys", BOM + b'{"bindings": {\n  "x": "no.such"}}\n', 2, 8,
+    'unknown command "no.such" (see human edit --help-keys)', binary=True)
+add("keys_not_json.json", "keys", '{"bindings": {\n  "x" "edit.undo"}}\n', 2, 7,
+    "expected ':' after a member name, found '\"'")
 
 with open(os.path.join(HERE, "cases.txt"), "w") as f:
     f.write("# FILE|KIND|MESSAGE (written by make_cases.py)\n")

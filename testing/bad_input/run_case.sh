@@ -21,6 +21,7 @@ case $kind in
   posture) cmd=("$human" export "$model" --posture "$file" -o "$target") ;;
   bvh) cmd=("$human" bvh "$file" "$model") ;;
   map) cmd=("$human" bvh "$walk" "$model" --bvh-map "$file") ;;
+  keys) cmd=("$human" edit --keys "$file" --help-keys) ;;
   *) echo "FAIL: unknown kind $kind"; exit 1 ;;
 esac
 got=$("${cmd[@]}" 2>&1)

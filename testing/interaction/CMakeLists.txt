@@ -41,7 +41,7 @@ add_test(NAME edit_exit_without_play_exits_2
     $<TARGET_FILE:human> edit --exit ${HUMAN_DATA_DIR}/default.json)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_keys.json "{\"bindings\": {\n  \"x\": \"no.such\"}}\n")
 add_test(NAME edit_bad_key_file_exits_2_naming_the_line
-  COMMAND bash ${expect} 2 "bad_keys.json:2: unknown command" --
+  COMMAND bash ${expect} 2 "bad_keys.json:2:8: unknown command" --
     $<TARGET_FILE:human> edit --keys ${CMAKE_CURRENT_BINARY_DIR}/bad_keys.json --help-keys)
 add_test(NAME edit_help_keys_lists_every_command
   COMMAND bash ${expect} 0 "app.quit +ctrl\\+q" -- $<TARGET_FILE:human> edit --help-keys)

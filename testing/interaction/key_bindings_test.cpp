@@ -54,11 +54,16 @@ TEST(KeyBindings, ABadUserFileNamesItsLine) {
     return std::string("accepted");
   };
   EXPECT_EQ(message("{\"bindings\": {\n  \"x\": \"edit.unknown\"}}"),
-            "keys.json:2: unknown command \"edit.unknown\" (see human edit --help-keys)");
+            "keys.json:2:8: unknown command \"edit.unknown\" (see human edit --help-keys)");
   EXPECT_EQ(message("{\"bindings\": {\"hyper+x\": \"edit.undo\"}}"),
-            "keys.json:1: \"hyper+x\" is not a key chord");
+            "keys.json:1:15: \"hyper+x\" is not a key chord");
   EXPECT_EQ(message("{\"bindings\": {\"x\": 3}}"),
-            "keys.json:1: the command must be a string or null");
-  EXPECT_EQ(message("{\"keys\": {}}").rfind("keys.json:1: expected", 0), 0u);
-  EXPECT_EQ(message("{\n\n  oops").rfind("keys.json:3: not valid JSON", 0), 0u);
+            "keys.json:1:20: the command must be a string or null");
+  EXPECT_EQ(message("{\"keys\": {}}").rfind("keys.json:1:1: expected", 0), 0u);
+  EXPECT_EQ(message("{\n\n  oops"),
+            "keys.json:3:3: expected a member name in double quotes, found 'o'");
+  EXPECT_EQ(message("\xEF\xBB\xBF{\"bindings\": {\"x\": \"edit.undo\"}}"), "accepted")
+      << "a UTF-8 byte-order mark is skipped";
+  EXPECT_EQ(message(std::string("{\0\"\0b\0", 7)),
+            "keys.json:1:1: the file is UTF-16 (little-endian); save it as UTF-8");
 }

@@ -303,7 +303,7 @@ TEST(Slots, APostureReadsBackAsWritten) {
   b.segment(b.find("right_forearm")).pose = Vector3d(-0.7, 0, 0.2);
   b.root.rotate(Eigen::AngleAxisd(0.3, Vector3d(1, 2, 3).normalized()));
   const PostureSlot p = parsePostureSlot(formatPostureSlot(postureOf(b)), "p.json");
-  EXPECT_TRUE(p.root.matrix() == b.root.matrix()) << "the root is written as its matrix";
+  EXPECT_LT((p.root.matrix() - b.root.matrix()).norm(), 1e-14) << "the root is written as angles";
   ASSERT_EQ(p.poses.size(), static_cast<size_t>(b.size()));
   EXPECT_LT((p.poses.at("right_forearm") - Vector3d(-0.7, 0, 0.2)).norm(), 1e-15);
 }

@@ -90,7 +90,7 @@ TEST(ModelFile, ErrorsNameFileLineAndColumn) {
   EXPECT_EQ(errorOf("{\n  \"format\": \"human-model\",\n  \"version\": 1,\n  oops"),
             "m.json:4:3: expected a member name in double quotes, found 'o'");
   EXPECT_EQ(errorOf("{\"format\": \"human-model\", \"version\": 2, \"segments\": []}"),
-            "m.json:1:38: this program reads model format version 1");
+            "m.json:1:38: version 2 is not supported (this program reads 1)");
   EXPECT_EQ(errorOf("[1, 2"), "m.json:1:6: the file ends early; expected ',' or ']' in an array");
   EXPECT_EQ(errorOf("{\"a\": NaN}"),
             "m.json:1:7: NaN and Infinity are not numbers a model may hold");

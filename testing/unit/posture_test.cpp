@@ -133,7 +133,7 @@ TEST(PostureFile, ErrorsNameFileLineAndColumn) {
   EXPECT_EQ(errorOf("{\"format\": \"human-model\", \"version\": 1, \"joints\": {}}"),
             "p.json:1:12: \"format\" must be \"human-posture\"");
   EXPECT_EQ(errorOf("{\"format\": \"human-posture\", \"version\": 3, \"joints\": {}}"),
-            "p.json:1:40: this program reads human-posture format version 1");
+            "p.json:1:40: version 3 is not supported (this program reads 1)");
   EXPECT_EQ(
       errorOf("{\"format\": \"human-posture\", \"version\": 1,\n \"joints\": {\"a\": [1, 2]}}"),
       "p.json:2:18: the angles of 'a' must have 3 numbers, not 2");

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "human/json.h"
+#include "human/read_file.h"
 #include "human/widgets/modes.h"
 
 namespace human::widgets {
@@ -123,47 +123,53 @@ std::vector<std::string> KeyBindings::keysFor(const std::string& command) const 
 }
 
 void KeyBindings::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw BindingError(path + ": cannot open the key file");
-  std::stringstream text;
-  text << in.rdbuf();
-  loadText(text.str(), path);
+  // A key file binds a few dozen chords; anything near this size is not one.
+  constexpr size_t kMaxBytes = 1u << 20;
+  std::string text;
+  try {
+    text = human::readFile(path, kMaxBytes, "a key file");
+  } catch (const human::ParseError& e) {
+    throw BindingError(e.what());
+  }
+  loadText(text, path);
 }
 
 void KeyBindings::loadText(const std::string& text, const std::string& name) {
-  nlohmann::json doc;
+  namespace json = human::json;
+  using Type = json::Value::Type;
+  json::Value doc;
   try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Turn the byte offset into a line number for the message.
-    const size_t at = std::min<size_t>(e.byte, text.size());
-    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
-    throw BindingError(name + ":" + std::to_string(line) + ": not valid JSON");
+    doc = json::parse(text, name);
+  } catch (const human::ParseError& e) {
+    throw BindingError(e.what());
   }
-  auto lineOf = [&](const std::string& key) {
-    const size_t at = text.find("\"" + key + "\"");
-    return at == std::string::npos
-               ? 1L
-               : 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  auto place = [&](int line, int column) {
+    return name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
   };
-  if (!doc.is_object() || !doc.contains("bindings") || !doc["bindings"].is_object()) {
-    throw BindingError(name + ":1: expected {\"bindings\": {\"key\": \"command\", ...}}");
+  const json::Value* bindings = doc.type == Type::Object ? doc.find("bindings") : nullptr;
+  if (!bindings || bindings->type != Type::Object) {
+    const json::Value& at = bindings ? *bindings : doc;
+    throw BindingError(place(at.line, at.column) +
+                       "expected {\"bindings\": {\"key\": \"command\", ...}}");
   }
-  for (const auto& [key, value] : doc["bindings"].items()) {
+  for (size_t i = 0; i < bindings->members.size(); ++i) {
+    const auto& [key, value] = bindings->members[i];
+    const auto [line, column] = bindings->keyPlaces[i];
     const std::string chord = normalise(key);
-    const std::string where = name + ":" + std::to_string(lineOf(key)) + ": ";
-    if (chord.empty()) throw BindingError(where + "\"" + key + "\" is not a key chord");
-    if (value.is_null()) {
+    if (chord.empty())
+      throw BindingError(place(line, column) + "\"" + key + "\" is not a key chord");
+    if (value.type == Type::Null) {
       unbind(chord);
       continue;
     }
-    if (!value.is_string()) throw BindingError(where + "the command must be a string or null");
-    const std::string command = value.get<std::string>();
-    if (!isCommand(command)) {
-      throw BindingError(where + "unknown command \"" + command +
+    if (value.type != Type::String) {
+      throw BindingError(place(value.line, value.column) + "the command must be a string or null");
+    }
+    if (!isCommand(value.string)) {
+      throw BindingError(place(value.line, value.column) + "unknown command \"" + value.string +
                          "\" (see human edit --help-keys)");
     }
-    bind(chord, command);
+    bind(chord, value.string);
   }
 }
 

@@ -8,19 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "human/errors.h"
+
 namespace human {
-
-/// An error in a model: what is wrong and, where known, which segment.
-class ModelError : public std::runtime_error {
- public:
-  explicit ModelError(const std::string& what, int segment = -1)
-      : std::runtime_error(what), segment_(segment) {}
-  /// Index of the segment at fault, or -1.
-  int segment() const { return segment_; }
-
- private:
-  int segment_;
-};
 
 /// A closed ring of control points inside its segment (thesis 4.2).
 /// Point (x, y) maps to the segment as T(0,0,tz) Rx(tilt) Rz(twist) S(sx,sy,1) (x,y,0).
@@ -93,7 +83,8 @@ struct JointShapesRef {
 class Body {
  public:
   std::string name;
-  double tension = 0.5;  ///< the cardinal tension a of thesis 4.1
+  std::vector<std::string> notes;  ///< free text of the model file, kept through a save
+  double tension = 0.5;            ///< the cardinal tension a of thesis 4.1
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
   std::vector<JointShapesRef> jointShapes;  ///< standard shapes to load with the model
 

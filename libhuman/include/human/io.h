@@ -6,14 +6,9 @@
 #include <vector>
 
 #include "human/body.h"
+#include "human/errors.h"
 
 namespace human {
-
-/// A bad input file: the message reads "file:line:column: what is wrong".
-class ParseError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Reads a model file. Throws ParseError (file, line, column) on any bad input; the body
 /// returned is validated and its mirror links applied. Postures outside their joint limits are

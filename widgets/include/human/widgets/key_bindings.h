@@ -9,7 +9,7 @@
 
 namespace human::widgets {
 
-/// A bad key file: the message names the file and the line.
+/// A bad key file: the message names the file, line and column.
 class BindingError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -1,13 +1,16 @@
-// A small JSON reader that remembers where each value stood (line and column), so that every
-// error in a file can name its place.
+// libhuman's JSON reader, the project's one: it remembers where each value stood (line and
+// column), so that every error in a file can name its place.
 #pragma once
 
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "human/errors.h"
+
 namespace human::json {
 
+/// One JSON value with the line and column where it starts.
 struct Value {
   enum class Type { Null, Bool, Number, String, Array, Object };
   Type type = Type::Null;
@@ -23,10 +26,12 @@ struct Value {
   const Value* find(const std::string& key) const;
 };
 
+/// "a number", "an object", ... for messages.
 const char* typeName(Value::Type t);
 
-/// Parses JSON text. Throws human::ParseError "name:line:column: what" on bad input.
-/// Nesting deeper than 64 levels is refused so that no input can exhaust the stack.
+/// Parses JSON text (a UTF-8 byte-order mark is skipped; UTF-16 is refused as such). Throws
+/// human::ParseError "name:line:column: what" on bad input. Nesting deeper than 64 levels is
+/// refused so that no input can exhaust the stack.
 Value parse(const std::string& text, const std::string& name);
 
 /// Quotes a string as a JSON string literal.
