@@ -128,6 +128,55 @@ void expectWord(Lexer& lx, const Lexer::Token& t, const char* word, const char* 
   }
 }
 
+// CHANNELS n name...: the channels of joint `top`, numbered from `channels` on.
+void readChannels(Lexer& lx, BvhJoint& top, int& channels) {
+  const Lexer::Token c = lx.next();
+  const double n = lx.number(c, "the number of channels");
+  if (n != std::floor(n) || n < 0 || n > 6) {
+    lx.fail(c, "a joint has 0 to 6 channels, not " + shown(c.text));
+  }
+  top.firstChannel = channels;
+  for (int k = 0; k < static_cast<int>(n); ++k) {
+    const Lexer::Token ct = lx.next();
+    BvhChannel ch;
+    if (ct.end) lx.fail(ct, "the file ends early; expected a channel name");
+    if (!channelOf(ct.text, ch)) {
+      lx.fail(ct, "CHANNELS " + c.text + " of '" + top.name + "' lists " + std::to_string(k) +
+                      " channel names, then " + shown(ct.text) +
+                      " (names are Xposition ... Zrotation)");
+    }
+    for (BvhChannel have : top.channels) {
+      if (have == ch) lx.fail(ct, "the channel " + ct.text + " is listed twice");
+    }
+    top.channels.push_back(ch);
+  }
+  channels += static_cast<int>(n);
+}
+
+// The frames after "Frame Time:", one a line, each with every channel's value.
+void readFrames(Lexer& lx, Bvh& b, size_t textSize) {
+  // Memory follows the text, not the announced count: every value takes at least two bytes.
+  b.motion.reserve(std::min(static_cast<size_t>(b.frames) * b.channels, textSize / 2 + 1));
+  int read = 0, line = 0, col = 0;
+  size_t count = 0;
+  while (lx.motionLine(b.motion, count, line, col)) {
+    if (read == b.frames) {
+      throw ParseError(lx.place(line, col) + "more frames than the " + std::to_string(b.frames) +
+                       " that \"Frames:\" announces");
+    }
+    if (count != static_cast<size_t>(b.channels)) {
+      throw ParseError(lx.place(line, col) + "frame " + std::to_string(read) + " has " +
+                       std::to_string(count) + " values; the hierarchy has " +
+                       std::to_string(b.channels) + " channels");
+    }
+    ++read;
+  }
+  if (read != b.frames) {
+    lx.failHere("the file ends after " + std::to_string(read) + " of the " +
+                std::to_string(b.frames) + " frames that \"Frames:\" announces");
+  }
+}
+
 }  // namespace
 
 int Bvh::find(const std::string& n) const {
@@ -244,27 +293,7 @@ Bvh parseBvh(const std::string& text, const std::string& name) {
         lx.fail(t, "CHANNELS must come once, right after the OFFSET of '" + top.name + "'");
       }
       sawChannels = true;
-      const Lexer::Token c = lx.next();
-      const double n = lx.number(c, "the number of channels");
-      if (n != std::floor(n) || n < 0 || n > 6) {
-        lx.fail(c, "a joint has 0 to 6 channels, not " + shown(c.text));
-      }
-      top.firstChannel = b.channels;
-      for (int k = 0; k < static_cast<int>(n); ++k) {
-        const Lexer::Token ct = lx.next();
-        BvhChannel ch;
-        if (ct.end) lx.fail(ct, "the file ends early; expected a channel name");
-        if (!channelOf(ct.text, ch)) {
-          lx.fail(ct, "CHANNELS " + c.text + " of '" + top.name + "' lists " + std::to_string(k) +
-                          " channel names, then " + shown(ct.text) +
-                          " (names are Xposition ... Zrotation)");
-        }
-        for (BvhChannel have : top.channels) {
-          if (have == ch) lx.fail(ct, "the channel " + ct.text + " is listed twice");
-        }
-        top.channels.push_back(ch);
-      }
-      b.channels += static_cast<int>(n);
+      readChannels(lx, top, b.channels);
       continue;
     }
     BvhChannel extra;
@@ -309,26 +338,7 @@ Bvh parseBvh(const std::string& text, const std::string& name) {
   b.frameTime = lx.number(tt, "the frame time in seconds");
   if (!(b.frameTime > 0)) lx.fail(tt, "the frame time must be positive");
 
-  // Memory follows the text, not the announced count: every value takes at least two bytes.
-  b.motion.reserve(std::min(static_cast<size_t>(b.frames) * b.channels, text.size() / 2 + 1));
-  int read = 0, line = 0, col = 0;
-  size_t count = 0;
-  while (lx.motionLine(b.motion, count, line, col)) {
-    if (read == b.frames) {
-      throw ParseError(lx.place(line, col) + "more frames than the " + std::to_string(b.frames) +
-                       " that \"Frames:\" announces");
-    }
-    if (count != static_cast<size_t>(b.channels)) {
-      throw ParseError(lx.place(line, col) + "frame " + std::to_string(read) + " has " +
-                       std::to_string(count) + " values; the hierarchy has " +
-                       std::to_string(b.channels) + " channels");
-    }
-    ++read;
-  }
-  if (read != b.frames) {
-    lx.failHere("the file ends after " + std::to_string(read) + " of the " +
-                std::to_string(b.frames) + " frames that \"Frames:\" announces");
-  }
+  readFrames(lx, b, text.size());
   return b;
 }
 

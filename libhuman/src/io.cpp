@@ -28,6 +28,70 @@ constexpr size_t kMaxSegments = 1000, kMaxRings = 1000;
 // (a scan, a video) from being read whole.
 constexpr size_t kMaxBytes = 16u << 20;
 
+void readJointShapes(const Reader& rd, const Value& js, Body& body) {
+  rd.expectType(js, Type::Array, "\"joint_shapes\"");
+  for (const Value& v : js.items) {
+    rd.expectType(v, Type::Object, "a \"joint_shapes\" entry");
+    rd.allowOnly(v, {"file", "joint", "parent", "mirror"}, "a \"joint_shapes\" entry");
+    JointShapesRef ref;
+    const Value& f = rd.require(v, "file", "a \"joint_shapes\" entry");
+    rd.expectType(f, Type::String, "\"file\"");
+    ref.file = f.string;
+    if (const Value* j = v.find("joint")) {
+      rd.expectType(*j, Type::String, "\"joint\"");
+      ref.joint = j->string;
+    }
+    if (const Value* p = v.find("parent")) {
+      rd.expectType(*p, Type::String, "\"parent\"");
+      ref.parent = p->string;
+    }
+    if (const Value* m = v.find("mirror")) {
+      rd.expectType(*m, Type::Bool, "\"mirror\"");
+      ref.mirror = m->boolean;
+    }
+    if (ref.joint.empty() != ref.parent.empty()) {
+      rd.fail(v, "a \"joint_shapes\" entry names both \"joint\" and \"parent\", or neither");
+    }
+    ref.place = rd.place(v);
+    body.jointShapes.push_back(ref);
+  }
+}
+
+void readLimits(const Reader& rd, const Value& lim, const std::string& what, Segment& s) {
+  rd.expectType(lim, Type::Object, what + " \"limits_deg\"");
+  rd.allowOnly(lim, {"rx", "ry", "rz"}, what + " \"limits_deg\"");
+  static const char* axes[] = {"rx", "ry", "rz"};
+  for (int a = 0; a < 3; ++a) {
+    const Value* l = lim.find(axes[a]);
+    if (!l) continue;
+    const std::string lw = what + " limit " + axes[a];
+    rd.expectType(*l, Type::Array, lw);
+    if (l->items.size() != 2) rd.fail(*l, lw + " must be [min, max]");
+    const double lo = rd.number(l->items[0], lw), hi = rd.number(l->items[1], lw);
+    if (lo > hi) rd.fail(*l, lw + " has min greater than max");
+    s.limits[a] = std::make_pair(radians(lo), radians(hi));
+  }
+}
+
+// Joint limits hold for the posture in the file as for any other: clamp and report.
+void clampToLimits(const Reader& rd, Body& body, const std::vector<const Value*>& poseValues,
+                   const std::vector<const Value*>& places, std::vector<std::string>* warnings) {
+  for (int i = 0; i < body.size(); ++i) {
+    const ClampReport rep = body.setPose(i, body.segment(i).pose);
+    for (const auto& item : rep.items) {
+      static const char* axes[] = {"rx", "ry", "rz"};
+      if (warnings) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s %s of '%s' clamped from %g to %g degrees (its limit)",
+                      rd.place(poseValues[i] ? *poseValues[i] : *places[i]).c_str(),
+                      axes[item.axis], body.segment(i).name.c_str(), degrees(item.requested),
+                      degrees(item.applied));
+        warnings->push_back(buf);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Body parseBody(const std::string& text, const std::string& name,
@@ -58,34 +122,7 @@ Body parseBody(const std::string& text, const std::string& name,
     body.root.translate(rd.vec3Or(*root, "position", "the root"));
     body.root.rotate(jointRotation(radians(rd.vec3Or(*root, "rotation_deg", "the root"))));
   }
-  if (const Value* js = doc.find("joint_shapes")) {
-    rd.expectType(*js, Type::Array, "\"joint_shapes\"");
-    for (const Value& v : js->items) {
-      rd.expectType(v, Type::Object, "a \"joint_shapes\" entry");
-      rd.allowOnly(v, {"file", "joint", "parent", "mirror"}, "a \"joint_shapes\" entry");
-      JointShapesRef ref;
-      const Value& f = rd.require(v, "file", "a \"joint_shapes\" entry");
-      rd.expectType(f, Type::String, "\"file\"");
-      ref.file = f.string;
-      if (const Value* j = v.find("joint")) {
-        rd.expectType(*j, Type::String, "\"joint\"");
-        ref.joint = j->string;
-      }
-      if (const Value* p = v.find("parent")) {
-        rd.expectType(*p, Type::String, "\"parent\"");
-        ref.parent = p->string;
-      }
-      if (const Value* m = v.find("mirror")) {
-        rd.expectType(*m, Type::Bool, "\"mirror\"");
-        ref.mirror = m->boolean;
-      }
-      if (ref.joint.empty() != ref.parent.empty()) {
-        rd.fail(v, "a \"joint_shapes\" entry names both \"joint\" and \"parent\", or neither");
-      }
-      ref.place = rd.place(v);
-      body.jointShapes.push_back(ref);
-    }
-  }
+  if (const Value* js = doc.find("joint_shapes")) readJointShapes(rd, *js, body);
   const Value& segs = rd.require(doc, "segments", "the model file");
   rd.expectType(segs, Type::Array, "\"segments\"");
   if (segs.items.empty()) rd.fail(segs, "the model has no segments");
@@ -129,21 +166,7 @@ Body parseBody(const std::string& text, const std::string& name,
     s.restRotation = radians(rd.vec3Or(v, "rest_rotation_deg", what));
     s.pose = radians(rd.vec3Or(v, "pose_deg", what));
     poseValues.push_back(v.find("pose_deg"));
-    if (const Value* lim = v.find("limits_deg")) {
-      rd.expectType(*lim, Type::Object, what + " \"limits_deg\"");
-      rd.allowOnly(*lim, {"rx", "ry", "rz"}, what + " \"limits_deg\"");
-      static const char* axes[] = {"rx", "ry", "rz"};
-      for (int a = 0; a < 3; ++a) {
-        const Value* l = lim->find(axes[a]);
-        if (!l) continue;
-        const std::string lw = what + " limit " + axes[a];
-        rd.expectType(*l, Type::Array, lw);
-        if (l->items.size() != 2) rd.fail(*l, lw + " must be [min, max]");
-        const double lo = rd.number(l->items[0], lw), hi = rd.number(l->items[1], lw);
-        if (lo > hi) rd.fail(*l, lw + " has min greater than max");
-        s.limits[a] = std::make_pair(radians(lo), radians(hi));
-      }
-    }
+    if (const Value* lim = v.find("limits_deg")) readLimits(rd, *lim, what, s);
     if (const Value* m = v.find("mirror_of")) {
       rd.expectType(*m, Type::String, what + " \"mirror_of\"");
       mirrors.emplace_back(static_cast<int>(i), m);
@@ -185,21 +208,7 @@ Body parseBody(const std::string& text, const std::string& name,
     const Value& at = e.segment() >= 0 ? *places[e.segment()] : doc;
     throw ParseError(rd.place(at) + e.what());
   }
-  // Joint limits hold for the posture in the file as for any other: clamp and report.
-  for (int i = 0; i < body.size(); ++i) {
-    const ClampReport rep = body.setPose(i, body.segment(i).pose);
-    for (const auto& item : rep.items) {
-      static const char* axes[] = {"rx", "ry", "rz"};
-      if (warnings) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "%s %s of '%s' clamped from %g to %g degrees (its limit)",
-                      rd.place(poseValues[i] ? *poseValues[i] : *places[i]).c_str(),
-                      axes[item.axis], body.segment(i).name.c_str(), degrees(item.requested),
-                      degrees(item.applied));
-        warnings->push_back(buf);
-      }
-    }
-  }
+  clampToLimits(rd, body, poseValues, places, warnings);
   return body;
 }
 
