@@ -16,6 +16,55 @@ const Value* Value::find(const std::string& key) const {
   return nullptr;
 }
 
+Value Value::ofNumber(double number) {
+  Value v;
+  v.type = Type::Number;
+  v.number = number;
+  return v;
+}
+
+Value Value::of(const std::string& string) {
+  Value v;
+  v.type = Type::String;
+  v.string = string;
+  return v;
+}
+
+Value Value::ofBool(bool boolean) {
+  Value v;
+  v.type = Type::Bool;
+  v.boolean = boolean;
+  return v;
+}
+
+Value Value::object() {
+  Value v;
+  v.type = Type::Object;
+  return v;
+}
+
+Value Value::array() {
+  Value v;
+  v.type = Type::Array;
+  return v;
+}
+
+Value& Value::operator[](const std::string& key) {
+  if (type == Type::Null) type = Type::Object;
+  for (auto& [k, v] : members) {
+    if (k == key) return v;
+  }
+  members.emplace_back(key, Value());
+  keyPlaces.emplace_back(0, 0);
+  return members.back().second;
+}
+
+Value& Value::push(Value item) {
+  if (type == Type::Null) type = Type::Array;
+  items.push_back(std::move(item));
+  return items.back();
+}
+
 const char* typeName(Value::Type t) {
   switch (t) {
     case Value::Type::Null:
@@ -309,6 +358,62 @@ std::string quote(const std::string& s) {
     }
   }
   return out + "\"";
+}
+
+namespace {
+
+void dumpTo(std::string& o, const Value& v, int indent, int depth) {
+  const std::string in =
+      indent ? "\n" + std::string(static_cast<size_t>(indent * (depth + 1)), ' ') : std::string();
+  const std::string out =
+      indent ? "\n" + std::string(static_cast<size_t>(indent * depth), ' ') : std::string();
+  const char* comma = indent ? "," : ", ";
+  switch (v.type) {
+    case Value::Type::Null:
+      o += "null";
+      return;
+    case Value::Type::Bool:
+      o += v.boolean ? "true" : "false";
+      return;
+    case Value::Type::Number:
+      o += formatNumber(v.number);
+      return;
+    case Value::Type::String:
+      o += quote(v.string);
+      return;
+    case Value::Type::Array:
+      if (v.items.empty()) {
+        o += "[]";
+        return;
+      }
+      o += "[";
+      for (size_t i = 0; i < v.items.size(); ++i) {
+        o += (i ? comma : "") + in;
+        dumpTo(o, v.items[i], indent, depth + 1);
+      }
+      o += out + "]";
+      return;
+    case Value::Type::Object:
+      if (v.members.empty()) {
+        o += "{}";
+        return;
+      }
+      o += "{";
+      for (size_t i = 0; i < v.members.size(); ++i) {
+        o += (i ? comma : "") + in + quote(v.members[i].first) + ": ";
+        dumpTo(o, v.members[i].second, indent, depth + 1);
+      }
+      o += out + "}";
+      return;
+  }
+}
+
+}  // namespace
+
+std::string dump(const Value& value, int indent) {
+  std::string o;
+  dumpTo(o, value, indent, 0);
+  return o;
 }
 
 std::string formatRing(const Ring& g) {

@@ -205,3 +205,23 @@ TEST(JsonParser, IsPublicAndPositioned) {
   EXPECT_EQ(v.find("a")->line, 2);
   EXPECT_EQ(v.find("a")->column, 8);
 }
+
+TEST(JsonWriter, BuildsAndDumpsInOrder) {
+  json::Value j;
+  j["name"] = json::Value::of("default figure");
+  j["segments"] = json::Value::of(size_t{21});
+  j["zero"] = json::Value::of(0);
+  j["area"] = json::Value::of(2.4122295880984868);
+  j["ok"] = json::Value::ofBool(true);
+  j["min"].push(json::Value::of(-0.5));
+  j["min"].push(json::Value::of(1e-7));
+  j["empty"] = json::Value::object();
+  EXPECT_EQ(json::dump(j),
+            "{\n  \"name\": \"default figure\",\n  \"segments\": 21,\n  \"zero\": 0,\n  \"area\": "
+            "2.4122295880984868,\n  \"ok\": true,\n  \"min\": [\n    -0.5,\n    1e-07\n  ],\n  "
+            "\"empty\": {}\n}");
+  EXPECT_EQ(json::dump(j["min"], 0), "[-0.5, 1e-07]");
+  const json::Value back = json::parse(json::dump(j), "j.json");
+  EXPECT_EQ(back.find("area")->number, 2.4122295880984868);
+  EXPECT_EQ(back.find("min")->items[1].number, 1e-7);
+}

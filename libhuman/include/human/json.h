@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,23 @@ struct Value {
 
   /// The member named so, or nullptr.
   const Value* find(const std::string& key) const;
+
+  // Builders, for writing JSON with dump(). A number is a double (integers up to 2^53 exact).
+  template <class T, std::enable_if_t<std::is_arithmetic_v<T> && !std::is_same_v<T, bool>, int> = 0>
+  static Value of(T number) {
+    return ofNumber(static_cast<double>(number));
+  }
+  static Value ofNumber(double number);
+  static Value of(const std::string& string);
+  static Value of(const char* string) { return of(std::string(string)); }
+  static Value ofBool(bool boolean);
+  static Value object();
+  static Value array();
+  /// The member named so, appended as null when missing (members keep their order); the value
+  /// becomes an object if it was null.
+  Value& operator[](const std::string& key);
+  /// Appends an item; the value becomes an array if it was null.
+  Value& push(Value item);
 };
 
 /// "a number", "an object", ... for messages.
@@ -36,5 +54,9 @@ Value parse(const std::string& text, const std::string& name);
 
 /// Quotes a string as a JSON string literal.
 std::string quote(const std::string& s);
+
+/// The value as JSON text, `indent` spaces a level (0: on one line); numbers in their shortest
+/// exact form.
+std::string dump(const Value& value, int indent = 2);
 
 }  // namespace human::json
