@@ -6,10 +6,10 @@ Human Movement* (4th ed., Wiley 2009), figure 4.1 (after Drillis and Contini), a
 the stature H. Ring girths were chosen by eye to read as an adult in the four views. The right
 side is described here; the left side mirrors it (thesis 7.2). Run: python3 make_default_figure.py
 
-The file in data/ is this script's output normalised by libhuman's model writer (formatBody: two
-spaces of indent, numbers and angles in their shortest exact form): after running the script,
-load and save the file once through libhuman. The unit test
-ModelFile.DefaultFigureLoadsAndSavesToTheSameBytes fails until that is done.
+default.json is written as libhuman's model writer (formatBody) writes it, numbers and angles
+in their shortest exact form, so that loading and saving it gives the same bytes (the unit test
+ModelFile.DefaultFigureLoadsAndSavesToTheSameBytes checks that). leg.json and arm.json are
+plain JSON.
 """
 import json
 import re
@@ -344,10 +344,88 @@ def write(path, model):
         f.write(text + "\n")
 
 
+RAD = math.pi / 180  # the reader's degrees-to-radians factor (libhuman's human/units.h)
+
+
+def num(d):
+    """The shortest %g form that reads back to d, as the writer's formatNumber."""
+    d = float(d)
+    if d == 0:
+        return "0"
+    for prec in range(6, 17):
+        t = "%.*g" % (prec, d)
+        if float(t) == d:
+            return t
+    return "%.17g" % d
+
+
+def deg(d):
+    """An angle the reader takes as radians(d), written as the writer's formatDegrees."""
+    a = float(d) * RAD
+    if a == 0:
+        return "0"
+    x = a / RAD
+    for prec in range(1, 18):
+        v = float("%.*g" % (prec, x))
+        if v * RAD == a:
+            return num(v)
+    return num(x)
+
+
+def vec(v, f=num):
+    return "[" + ", ".join(f(x) for x in v) + "]"
+
+
+def write_exact(path, m):
+    """The model as libhuman's formatBody writes it (default.json's root is not rotated)."""
+    assert all(float(a) == 0 for a in m["root"]["rotation_deg"])
+    q = lambda t: json.dumps(t, ensure_ascii=False)
+    o = ['{', '  "format": "human-model",', '  "version": 1,', '  "name": %s,' % q(m["name"]),
+         '  "units": "m",', '  "notes": [', ",\n".join("    " + q(n) for n in m["notes"]), '  ],',
+         '  "tension": %s,' % num(m["tension"]),
+         '  "root": {"position": %s, "rotation_deg": [0, 0, 0]},' % vec(m["root"]["position"]),
+         '  "joint_shapes": [']
+    refs = []
+    for r in m["joint_shapes"]:
+        t = '    {"file": %s' % q(r["file"])
+        if "joint" in r:
+            t += ', "joint": %s, "parent": %s' % (q(r["joint"]), q(r["parent"]))
+        refs.append(t + (', "mirror": true}' if r.get("mirror") else "}"))
+    o += [",\n".join(refs), '  ],', '  "segments": [']
+    segs = []
+    for g in m["segments"]:
+        t = ['    {', '      "name": %s,' % q(g["name"]),
+             '      "parent": %s,' % ("null" if g["parent"] is None else q(g["parent"])),
+             '      "length": %s,' % num(g["length"]),
+             '      "rest_offset": %s,' % vec(g.get("rest_offset", [0, 0, 0])),
+             '      "rest_rotation_deg": %s,' % vec(g.get("rest_rotation_deg", [0, 0, 0]), deg),
+             '      "pose_deg": %s' % vec(g.get("pose_deg", [0, 0, 0]), deg)]
+        lim = g.get("limits_deg", {})
+        if lim:
+            t[-1] += ',\n      "limits_deg": {%s}' % ", ".join(
+                '"%s": %s' % (k, vec(lim[k], deg)) for k in ("rx", "ry", "rz") if k in lim)
+        if "mirror_of" in g:
+            t[-1] += ',\n      "mirror_of": %s' % q(g["mirror_of"])
+        else:
+            t[-1] += ',\n      "rings": ['
+            t.append(",\n".join(
+                '        {"tz": %s, "tilt_deg": %s, "twist_deg": %s, "sx": %s, "sy": %s,\n'
+                '         "points": [%s]}' % (
+                    num(r["tz"]), deg(r.get("tilt_deg", 0)), deg(r.get("twist_deg", 0)),
+                    num(r.get("sx", 1)), num(r.get("sy", 1)),
+                    ", ".join(vec(p) for p in r["points"])) for r in g["rings"]))
+            t.append('      ]')
+        t.append('    }')
+        segs.append("\n".join(t))
+    o += [",\n".join(segs), '  ]', '}']
+    with open(path, "w") as f:
+        f.write("\n".join(o) + "\n")
+
+
 if __name__ == "__main__":
     here = os.path.dirname(os.path.abspath(__file__))
     model, frames, info = build()
-    write(os.path.join(here, "default.json"), model)
+    write_exact(os.path.join(here, "default.json"), model)
     write(os.path.join(here, "leg.json"),
           submodel(model, frames, info, ["right_hip", "right_thigh", "right_shank", "right_foot"],
                    "right leg", "right_knee.shapes.json"))
