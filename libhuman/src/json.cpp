@@ -4,7 +4,6 @@
 #include <cstdlib>
 
 #include "human/format.h"
-#include "json_reader.h"
 #include "text_cursor.h"
 
 namespace human::json {
@@ -414,17 +413,6 @@ std::string dump(const Value& value, int indent) {
   std::string o;
   dumpTo(o, value, indent, 0);
   return o;
-}
-
-std::string formatRing(const Ring& g) {
-  std::string o = "{\"tz\": " + formatNumber(g.tz) + ", \"tilt_deg\": " + formatDegrees(g.tilt) +
-                  ", \"twist_deg\": " + formatDegrees(g.twist) + ", \"sx\": " + formatNumber(g.sx) +
-                  ", \"sy\": " + formatNumber(g.sy) + ",\n         \"points\": [";
-  for (size_t j = 0; j < g.points.size(); ++j) {
-    o += (j ? ", [" : "[") + formatNumber(g.points[j].x()) + ", " + formatNumber(g.points[j].y()) +
-         "]";
-  }
-  return o + "]}";
 }
 
 }  // namespace human::json

@@ -140,6 +140,15 @@ inline Ring readRing(const Reader& rd, const Value& v, const std::string& what) 
 }
 
 /// A ring as the model file writes it: {"tz": .., "tilt_deg": .., ..., "points": [[x, y], ...]}.
-std::string formatRing(const Ring& r);
+inline std::string formatRing(const Ring& g) {
+  std::string o = "{\"tz\": " + formatNumber(g.tz) + ", \"tilt_deg\": " + formatDegrees(g.tilt) +
+                  ", \"twist_deg\": " + formatDegrees(g.twist) + ", \"sx\": " + formatNumber(g.sx) +
+                  ", \"sy\": " + formatNumber(g.sy) + ",\n         \"points\": [";
+  for (size_t j = 0; j < g.points.size(); ++j) {
+    o += (j ? ", [" : "[") + formatNumber(g.points[j].x()) + ", " + formatNumber(g.points[j].y()) +
+         "]";
+  }
+  return o + "]}";
+}
 
 }  // namespace human::json
