@@ -4,6 +4,7 @@ add_library(human_core
   src/basis.cpp
   src/body.cpp
   src/compare.cpp
+  src/change.cpp
   src/editor.cpp
   src/grid.cpp
   src/bvh.cpp

@@ -8,6 +8,7 @@ add_executable(human_unit_tests
   unit/editor_test.cpp
   unit/formats_test.cpp
   unit/bvh_test.cpp
+  unit/change_test.cpp
   unit/c_api_test.cpp
   unit/digitized_test.cpp
   unit/document_test.cpp

@@ -79,16 +79,18 @@ Editor::Editor(Body body) : body_(std::move(body)) {}
 
 void Editor::begin(const std::string& label) {
   if (depth_++ > 0) return;
+  // One copy a command (a whole drag), not one an event; end() compares only what the
+  // command's change record names.
   snapshot_ = body_;
   label_ = label;
-  topologyInCommand_ = false;
+  inCommand_.clear();
 }
 
 bool Editor::end() {
   if (depth_ == 0 || --depth_ > 0) return false;
   Command c;
   c.label = label_;
-  for (int i = 0; i < body_.size(); ++i) {
+  for (int i : inCommand_.segments()) {
     if (!sameSegment(body_.segment(i), snapshot_.segment(i))) {
       c.before.emplace_back(i, snapshot_.segment(i));
       c.after.emplace_back(i, body_.segment(i));
@@ -97,8 +99,9 @@ bool Editor::end() {
   c.rootBefore = snapshot_.root;
   c.rootAfter = body_.root;
   c.rootChanged = !(snapshot_.root.matrix() == body_.root.matrix());
-  c.topology = topologyInCommand_;
+  c.topology = inCommand_.rebuild();
   snapshot_ = Body();
+  inCommand_.clear();
   if (c.before.empty() && !c.rootChanged) return false;
   undo_.push_back(std::move(c));
   redo_.clear();
@@ -108,20 +111,35 @@ bool Editor::end() {
 void Editor::cancel() {
   if (depth_ == 0) return;
   depth_ = 0;
-  for (int i = 0; i < body_.size(); ++i) {
-    if (!sameSegment(body_.segment(i), snapshot_.segment(i))) {
-      body_.segment(i) = snapshot_.segment(i);
-    }
-  }
+  BodyChange change = inCommand_;
+  for (int i : inCommand_.segments()) body_.segment(i) = snapshot_.segment(i);
+  if (!(body_.root.matrix() == snapshot_.root.matrix())) change.root();
   body_.root = snapshot_.root;
   snapshot_ = Body();
-  touched(topologyInCommand_);
+  inCommand_.clear();
+  touched(change);
 }
 
 void Editor::apply(const Command& c, bool forward) {
-  for (const auto& [i, s] : forward ? c.after : c.before) body_.segment(i) = s;
-  if (c.rootChanged) body_.root = forward ? c.rootAfter : c.rootBefore;
-  touched(c.topology);
+  BodyChange change;
+  for (const auto& [i, s] : forward ? c.after : c.before) {
+    body_.segment(i) = s;
+    change.shaped(i);
+    change.placed(i);
+    for (int k : s.children) change.placed(k);  // its length places them
+  }
+  if (c.rootChanged) {
+    body_.root = forward ? c.rootAfter : c.rootBefore;
+    change.root();
+  }
+  if (c.topology) change.topology();
+  touched(change);
+}
+
+BodyChange Editor::takeChange() {
+  BodyChange out = std::move(pending_);
+  pending_.clear();
+  return out;
 }
 
 bool Editor::undo() {
@@ -147,12 +165,11 @@ bool Editor::redo() {
 std::string Editor::undoLabel() const { return undo_.empty() ? "" : undo_.back().label; }
 std::string Editor::redoLabel() const { return redo_.empty() ? "" : redo_.back().label; }
 
-void Editor::touched(bool topology) {
+void Editor::touched(const BodyChange& change) {
   ++revision_;
-  if (topology) {
-    ++topologyRevision_;
-    if (depth_ > 0) topologyInCommand_ = true;
-  }
+  if (change.rebuild()) ++topologyRevision_;
+  if (depth_ > 0) inCommand_.merge(change);
+  pending_.merge(change);
 }
 
 bool Editor::refuse(const std::string& why) {
@@ -184,8 +201,9 @@ int Editor::mirrorPartner(int segment) const {
   return -1;
 }
 
-void Editor::afterPosture(int segment) {
-  if (shapeHook_) shapeHook_(body_, segment);
+void Editor::afterPosture(int segment, BodyChange& change) {
+  change.placed(segment);
+  if (shapeHook_) shapeHook_(body_, segment, change);
 }
 
 ClampReport Editor::setPose(int segment, const Eigen::Vector3d& angles) {
@@ -199,17 +217,18 @@ ClampReport Editor::setPose(int segment, const Eigen::Vector3d& angles) {
   for (int k = 0; k < 3; ++k) {
     if (!body_.segment(segment).limits[k]) a[k] = wrapAngle(a[k]);
   }
+  BodyChange change;
   ClampReport report = body_.setPose(segment, a);
-  afterPosture(segment);
+  afterPosture(segment, change);
   const int partner = mirrorPartner(segment);
   if (mirrorPosture_ && partner >= 0) {
     const Eigen::Vector3d& p = body_.segment(segment).pose;
     const ClampReport more = body_.setPose(partner, Eigen::Vector3d(p.x(), -p.y(), -p.z()));
     report.items.insert(report.items.end(), more.items.begin(), more.items.end());
-    afterPosture(partner);
+    afterPosture(partner, change);
   }
   message_.clear();
-  touched();
+  touched(change);
   return report;
 }
 
@@ -229,7 +248,9 @@ void Editor::setRoot(const Eigen::Isometry3d& root) {
   Scope scope(*this, "move object");
   body_.root = root;
   message_.clear();
-  touched();
+  BodyChange change;
+  change.root();
+  touched(change);
 }
 
 void Editor::applyPosture(const std::map<std::string, Eigen::Vector3d>& poses,
@@ -249,14 +270,16 @@ void Editor::applyPosture(const std::map<std::string, Eigen::Vector3d>& poses,
     return;
   }
   Scope scope(*this, "load posture");
+  BodyChange change;
   for (const auto& [name, angles] : poses) {
     const int i = body_.find(name);
     body_.setPose(i, angles);
-    afterPosture(i);
+    afterPosture(i, change);
   }
   body_.root = root;
+  change.root();
   message_.clear();
-  touched();
+  touched(change);
 }
 
 // --- shape ------------------------------------------------------------------------------------
@@ -266,11 +289,23 @@ int Editor::source(int segment) const {
   return m >= 0 ? m : segment;
 }
 
-bool Editor::finishShape(int segment, const Segment& before, bool topology) {
+bool Editor::finishShape(int segment, const Segment& before, int ring, bool topology) {
   if (!keepValid(segment, before)) return false;
-  body_.syncMirrors();
-  touched(topology);
+  BodyChange change;
+  change.shaped(segment, ring);
+  if (topology) change.topology();
+  syncMirrorsOf(segment, ring, change);
+  touched(change);
   return true;
+}
+
+void Editor::syncMirrorsOf(int segment, int ring, BodyChange& change) {
+  // What Body::syncMirrors does, for the mirrors of one source only.
+  for (int k = 0; k < body_.size(); ++k) {
+    if (body_.segment(k).mirrorOf != segment) continue;
+    body_.segment(k).rings = mirrored(body_.segment(segment).rings);
+    change.shaped(k, ring);
+  }
 }
 
 bool Editor::movePoint(int segment, int ring, int point, const Eigen::Vector3d& delta) {
@@ -301,7 +336,7 @@ bool Editor::movePoint(int segment, int ring, int point, const Eigen::Vector3d& 
   const Segment before = s;
   Eigen::Vector2d& p = g.points[j];
   p = (p + step).cwiseMax(-kMaxOffset).cwiseMin(kMaxOffset);
-  return finishShape(src, before);
+  return finishShape(src, before, ring);
 }
 
 bool Editor::moveRing(int segment, int ring, double dtz, double dtilt, double syFactor) {
@@ -319,7 +354,7 @@ bool Editor::moveRing(int segment, int ring, double dtz, double dtilt, double sy
   g.tz = std::clamp(g.tz + dtz, -kMaxOffset, kMaxOffset);
   g.tilt = std::clamp(g.tilt + dtilt, -kMaxTilt, kMaxTilt);
   g.sy = std::clamp(g.sy * syFactor, 0.0, kMaxScale);
-  return finishShape(src, before);
+  return finishShape(src, before, ring);
 }
 
 bool Editor::changeRing(int segment, int ring, double expandFactor, double dtwist,
@@ -338,7 +373,7 @@ bool Editor::changeRing(int segment, int ring, double expandFactor, double dtwis
   g.sx = std::clamp(g.sx * expandFactor * sxFactor, 0.0, kMaxScale);
   g.sy = std::clamp(g.sy * expandFactor, 0.0, kMaxScale);
   g.twist = wrapAngle(g.twist + (src != segment ? -dtwist : dtwist));
-  return finishShape(src, before);
+  return finishShape(src, before, ring);
 }
 
 bool Editor::changeSegment(int segment, double lengthFactor, double girthFactor,
@@ -361,14 +396,18 @@ bool Editor::changeSegment(int segment, double lengthFactor, double girthFactor,
     g.sy = std::clamp(g.sy * girthFactor * depthFactor, 0.0, kMaxScale);
   }
   if (!keepValid(src, before)) return false;
+  BodyChange change;
+  change.shaped(src);
+  for (int k : s.children) change.placed(k);
   // The mirror image has the same proportions: its length follows by the same factor.
   const int partner = mirrorPartner(src);
   if (partner >= 0 && partner != src) {
     Segment& m = body_.segment(partner);
     m.length = std::clamp(m.length * f, kMinLength, kMaxLength);
+    for (int k : m.children) change.placed(k);
   }
-  body_.syncMirrors();
-  touched();
+  syncMirrorsOf(src, -1, change);
+  touched(change);
   return true;
 }
 
@@ -401,7 +440,7 @@ bool Editor::insertRing(int segment, int ring) {
   Scope scope(*this, "insert ring");
   const Segment before = s;
   s.rings.insert(s.rings.begin() + a + 1, std::move(g));
-  return finishShape(src, before, true);
+  return finishShape(src, before, -1, true);
 }
 
 bool Editor::deleteRing(int segment, int ring) {
@@ -417,7 +456,7 @@ bool Editor::deleteRing(int segment, int ring) {
   Scope scope(*this, "delete ring");
   const Segment before = s;
   s.rings.erase(s.rings.begin() + ring);
-  return finishShape(src, before, true);
+  return finishShape(src, before, -1, true);
 }
 
 bool Editor::applyRings(const std::map<std::string, std::vector<Ring>>& rings) {
@@ -453,7 +492,15 @@ bool Editor::applyRings(const std::map<std::string, std::vector<Ring>>& rings) {
   }
   body_ = std::move(trial);
   message_.clear();
-  touched(topology);
+  BodyChange change;
+  for (const auto& [i, unused] : before) {
+    change.shaped(i);
+    for (int k = 0; k < body_.size(); ++k) {
+      if (body_.segment(k).mirrorOf == i) change.shaped(k);
+    }
+  }
+  if (topology) change.topology();
+  touched(change);
   return true;
 }
 
@@ -508,7 +555,7 @@ Body relocatedModel(const Body& body, const std::string& fromPath, const std::st
 
 Editor::ShapeHook jointShapesHook(std::vector<JointShapes> joints) {
   auto shared = std::make_shared<const std::vector<JointShapes>>(std::move(joints));
-  return [shared](Body& body, int segment) {
+  return [shared](Body& body, int segment, BodyChange& changed) {
     for (const JointShapes& j : *shared) {
       const std::vector<int> s = j.segmentsIn(body);  // parent, child
       if (s[0] != segment && s[1] != segment) continue;
@@ -516,6 +563,8 @@ Editor::ShapeHook jointShapesHook(std::vector<JointShapes> joints) {
       // that joint keeps its rings as they are (setShapeState checks before it writes).
       try {
         j.apply(body);
+        changed.shaped(s[0]);
+        changed.shaped(s[1]);
       } catch (const ModelError&) {
       }
     }

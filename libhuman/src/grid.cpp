@@ -7,76 +7,134 @@
 #include "human/tessellate.h"
 
 namespace human {
+namespace {
 
-GridCurves gridCurves(const Body& body, int samples, const std::vector<char>& show) {
-  GridCurves g;
-  samples = std::max(samples, 1);
-  const std::vector<Eigen::Isometry3d> world = body.worldTransforms();
-  auto shown = [&](int s) {
-    return show.empty() || (s < static_cast<int>(show.size()) && show[s]);
-  };
-  std::vector<Eigen::Vector4d> w(samples + 1);
-  for (int k = 0; k <= samples; ++k) {
-    w[k] = cardinalWeights(static_cast<double>(k) / samples, body.tension);
+// The cardinal weights of each sample along a span, shared by every curve.
+struct SampleWeights {
+  std::vector<Eigen::Vector4d> w;
+  SampleWeights(int samples, double tension) : w(samples + 1) {
+    for (int k = 0; k <= samples; ++k) {
+      w[k] = cardinalWeights(static_cast<double>(k) / samples, tension);
+    }
   }
-  auto sample = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                    const Eigen::Vector3d& d, int k) {
-    return Eigen::Vector3d(w[k][0] * a + w[k][1] * b + w[k][2] * c + w[k][3] * d);
-  };
+  Eigen::Vector3d operator()(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& c, const Eigen::Vector3d& d, int k) const {
+    return w[k][0] * a + w[k][1] * b + w[k][2] * c + w[k][3] * d;
+  }
+};
 
-  for (const Chain& chain : body.chains()) {
-    bool any = false;
-    for (int s : chain.segments) any = any || shown(s);
-    if (!any) continue;
-    const ChainTable t = chainTable(body, chain, world);
-    const int m = t.rings, n = t.points;
+bool shownIn(const std::vector<char>& show, int s) {
+  return show.empty() || (s < static_cast<int>(show.size()) && show[s]);
+}
 
-    for (int i = 0; i < m; ++i) {
-      const Chain::RingRef& ref = chain.rings[i];
-      if (!shown(ref.segment)) continue;
-      if (ringShape(body.segment(ref.segment).rings[ref.ring]) == RingShape::Pole) continue;
+// Appends the curves of one chain: its ring curves, then each segment's vertical curves.
+void appendChain(const Body& body, const Chain& chain, const ChainTable& t, int samples,
+                 const SampleWeights& sample, const std::vector<char>& show, GridCurves& g) {
+  const int m = t.rings, n = t.points;
+  for (int i = 0; i < m; ++i) {
+    const Chain::RingRef& ref = chain.rings[i];
+    if (!shownIn(show, ref.segment)) continue;
+    if (ringShape(body.segment(ref.segment).rings[ref.ring]) == RingShape::Pole) continue;
+    GridCurves::Curve c;
+    c.segment = ref.segment;
+    c.ring = ref.ring;
+    c.first = static_cast<int>(g.points.size());
+    c.closed = true;
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < samples; ++k) {
+        g.points.push_back(sample(t.at(i, j - 1), t.at(i, j), t.at(i, j + 1), t.at(i, j + 2), k));
+      }
+    }
+    c.count = static_cast<int>(g.points.size()) - c.first;
+    g.curves.push_back(c);
+  }
+
+  // Spans [i, i+1] belong to the segment of ring i; a segment's spans are consecutive.
+  for (int s : chain.segments) {
+    if (!shownIn(show, s)) continue;
+    int begin = -1, end = -1;
+    for (int i = 0; i + 1 < m; ++i) {
+      if (chain.rings[i].segment != s) continue;
+      if (begin < 0) begin = i;
+      end = i + 1;
+    }
+    if (begin < 0) continue;
+    for (int j = 0; j < n; ++j) {
       GridCurves::Curve c;
-      c.segment = ref.segment;
-      c.ring = ref.ring;
+      c.segment = s;
+      c.point = j;
       c.first = static_cast<int>(g.points.size());
-      c.closed = true;
-      for (int j = 0; j < n; ++j) {
-        for (int k = 0; k < samples; ++k) {
-          g.points.push_back(sample(t.at(i, j - 1), t.at(i, j), t.at(i, j + 1), t.at(i, j + 2), k));
+      for (int i = begin; i < end; ++i) {
+        const int last = i + 1 == end ? samples : samples - 1;
+        for (int k = 0; k <= last; ++k) {
+          g.points.push_back(sample(t.at(i - 1, j), t.at(i, j), t.at(i + 1, j), t.at(i + 2, j), k));
         }
       }
       c.count = static_cast<int>(g.points.size()) - c.first;
       g.curves.push_back(c);
     }
+  }
+}
 
-    // Spans [i, i+1] belong to the segment of ring i; a segment's spans are consecutive.
-    for (int s : chain.segments) {
-      if (!shown(s)) continue;
-      int begin = -1, end = -1;
-      for (int i = 0; i + 1 < m; ++i) {
-        if (chain.rings[i].segment != s) continue;
-        if (begin < 0) begin = i;
-        end = i + 1;
-      }
-      if (begin < 0) continue;
-      for (int j = 0; j < n; ++j) {
-        GridCurves::Curve c;
-        c.segment = s;
-        c.point = j;
-        c.first = static_cast<int>(g.points.size());
-        for (int i = begin; i < end; ++i) {
-          const int last = i + 1 == end ? samples : samples - 1;
-          for (int k = 0; k <= last; ++k) {
-            g.points.push_back(
-                sample(t.at(i - 1, j), t.at(i, j), t.at(i + 1, j), t.at(i + 2, j), k));
-          }
-        }
-        c.count = static_cast<int>(g.points.size()) - c.first;
-        g.curves.push_back(c);
-      }
-    }
+bool anyShown(const Chain& chain, const std::vector<char>& show) {
+  for (int s : chain.segments) {
+    if (shownIn(show, s)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+GridCurves gridCurves(const Body& body, int samples, const std::vector<char>& show) {
+  return gridCurves(body, body.worldTransforms(), samples, show);
+}
+
+GridCurves gridCurves(const Body& body, const std::vector<Eigen::Isometry3d>& world, int samples,
+                      const std::vector<char>& show) {
+  GridCurves g;
+  g.samples = std::max(samples, 1);
+  g.show = show;
+  const SampleWeights sample(g.samples, body.tension);
+  for (Chain& chain : body.chains()) {
+    if (!anyShown(chain, show)) continue;
+    GridCurves::ChainSpan span;
+    span.firstPoint = static_cast<int>(g.points.size());
+    span.firstCurve = static_cast<int>(g.curves.size());
+    appendChain(body, chain, chainTable(body, chain, world), g.samples, sample, show, g);
+    span.pointCount = static_cast<int>(g.points.size()) - span.firstPoint;
+    span.curveCount = static_cast<int>(g.curves.size()) - span.firstCurve;
+    span.chain = std::move(chain);
+    g.chains.push_back(std::move(span));
   }
   return g;
+}
+
+bool updateGridCurves(const Body& body, const std::vector<Eigen::Isometry3d>& world,
+                      const BodyChange& change, GridCurves& g) {
+  if (change.rebuild()) {
+    g = gridCurves(body, world, g.samples, g.show);
+    return true;
+  }
+  const std::vector<char> moved = change.moved(body);
+  const SampleWeights sample(g.samples, body.tension);
+  GridCurves scratch;
+  for (GridCurves::ChainSpan& span : g.chains) {
+    bool dirty = false;
+    for (int s : span.chain.segments) dirty = dirty || moved[s] || change.segmentShaped(s);
+    if (!dirty) continue;
+    scratch.points.clear();
+    scratch.curves.clear();
+    appendChain(body, span.chain, chainTable(body, span.chain, world), g.samples, sample, g.show,
+                scratch);
+    if (static_cast<int>(scratch.points.size()) != span.pointCount) {
+      // A ring became a pole or stopped being one: the layout changed.
+      g = gridCurves(body, world, g.samples, g.show);
+      return true;
+    }
+    std::copy(scratch.points.begin(), scratch.points.end(), g.points.begin() + span.firstPoint);
+    span.dirty = true;
+  }
+  return false;
 }
 
 }  // namespace human

@@ -407,6 +407,13 @@ std::vector<double> JointShapes::shape(const Eigen::VectorXd& orientation,
 }
 
 std::vector<int> JointShapes::segmentsIn(const Body& body) const {
+  // Resolved by name once; later calls only check that the two indices still hold the names
+  // (two string compares instead of two searches through the body).
+  const auto [cp, cc] = resolved_;
+  if (cc >= 0 && cc < body.size() && cp >= 0 && cp < body.size() && body.segment(cc).parent == cp &&
+      body.segment(cc).name == child && body.segment(cp).name == parent) {
+    return {cp, cc};
+  }
   const int c = body.find(child), p = body.find(parent);
   if (c < 0) throw ModelError("the standard shapes name joint '" + child + "', not in the body");
   if (p < 0 || body.segment(c).parent != p) {
@@ -417,6 +424,7 @@ std::vector<int> JointShapes::segmentsIn(const Body& body) const {
                          "'",
                      c);
   }
+  resolved_ = {p, c};
   return {p, c};
 }
 

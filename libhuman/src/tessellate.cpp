@@ -129,6 +129,12 @@ struct Tessellator::Impl {
   std::vector<SegmentSnapshot> snap;
   std::vector<int> parents;
   double tension = 0;
+
+  // Re-evaluates the bands whose rings changed or whose segments moved relative to each other,
+  // moves the rest rigidly.
+  const Mesh& apply(Tessellator& self, const Body& body,
+                    const std::vector<std::vector<char>>& ringChanged,
+                    const std::vector<char>& localChanged);
   bool built = false;
   // Basis weights at the sample parameters, shared by every patch (SoA for vectorisation).
   std::vector<double> w[4], dw[4];
@@ -457,27 +463,65 @@ const Mesh& Tessellator::build(const Body& body) {
 
 const Mesh& Tessellator::update(const Body& body) {
   Impl& d = *impl_;
-  if (!d.sameTopology(body)) return build(body);
+  if (!d.built || !d.sameTopology(body)) return build(body);
   const int count = body.size();
   // Check only what changed since the last build: the rest was valid then.
   std::vector<std::vector<char>> ringChanged(count);
+  std::vector<char> localChanged(count);
   for (int i = 0; i < count; ++i) {
     const Segment& s = body.segment(i);
     ringChanged[i].resize(s.rings.size());
     for (size_t r = 0; r < s.rings.size(); ++r) {
       const Ring &a = s.rings[r], &o = d.snap[i].rings[r];
-      const bool changed = a.tz != o.tz || a.tilt != o.tilt || a.twist != o.twist || a.sx != o.sx ||
-                           a.sy != o.sy || a.points != o.points;
-      ringChanged[i][r] = changed;
-      if (!changed) continue;
+      ringChanged[i][r] = a.tz != o.tz || a.tilt != o.tilt || a.twist != o.twist || a.sx != o.sx ||
+                          a.sy != o.sy || a.points != o.points;
+    }
+    localChanged[i] = !d.sameLocal(body, i);
+  }
+  return d.apply(*this, body, ringChanged, localChanged);
+}
+
+const Mesh& Tessellator::update(const Body& body, const BodyChange& change) {
+  Impl& d = *impl_;
+  if (!d.built || change.rebuild() || static_cast<int>(d.snap.size()) != body.size()) {
+    return build(body);
+  }
+  const int count = body.size();
+  std::vector<std::vector<char>> ringChanged(count);
+  std::vector<char> localChanged(count);
+  for (int i = 0; i < count; ++i) {
+    const Segment& s = body.segment(i);
+    if (s.rings.size() != d.snap[i].rings.size()) return build(body);
+    ringChanged[i].assign(s.rings.size(), 0);
+    if (change.segmentShaped(i)) {
+      for (size_t r = 0; r < s.rings.size(); ++r) {
+        ringChanged[i][r] = change.ringShaped(i, static_cast<int>(r));
+        if (ringChanged[i][r] && s.rings[r].points.size() != d.snap[i].rings[r].points.size()) {
+          return build(body);
+        }
+      }
+    }
+    // A length changes the children's placement; the record names them too.
+    localChanged[i] = change.wasPlaced(i);
+  }
+  return d.apply(*this, body, ringChanged, localChanged);
+}
+
+const Mesh& Tessellator::Impl::apply(Tessellator& self, const Body& body,
+                                     const std::vector<std::vector<char>>& ringChanged,
+                                     const std::vector<char>& localChanged) {
+  Impl& d = *this;
+  const int count = body.size();
+  for (int i = 0; i < count; ++i) {
+    for (size_t r = 0; r < ringChanged[i].size(); ++r) {
+      if (!ringChanged[i][r]) continue;
       body.validateRing(i, static_cast<int>(r));
-      if ((ringShape(a) == RingShape::Pole) != (d.snap[i].pole[r] != 0)) return build(body);
+      const bool pole = ringShape(body.segment(i).rings[r]) == RingShape::Pole;
+      if (pole != (d.snap[i].pole[r] != 0)) return self.build(body);
     }
   }
   std::vector<Eigen::Isometry3d> world(count);
-  std::vector<char> localChanged(count);
   for (int i = 0; i < count; ++i) {
-    localChanged[i] = !d.sameLocal(body, i);
     const Eigen::Isometry3d local = localChanged[i] ? body.localTransform(i) : d.snap[i].local;
     if (localChanged[i] && !local.matrix().allFinite()) body.validate();  // throws, naming it
     const int p = body.segment(i).parent;

@@ -2,7 +2,7 @@
 // replayed (with SHAPE at the joints, as human edit does), beside the frame time of the same
 // window with an empty scene (the renderer's floor, measured in the same run, one empty frame
 // between every two drag frames), and the latency of picking in each view.
-//   human_edit_bench [--frames N] [--size WxH] [--samples S] [--segment NAME]
+//   human_edit_bench [--frames N] [--size WxH] [--samples S] [--segment NAME] [--model-only]
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <string>
@@ -72,7 +74,7 @@ double emptyFrame(hw::ModellerWindow& w, bool furniture = true) {
 // A MOVE JOINT drag: press on the segment in FRONT, hold for the menu's first item, then
 // `frames` motion events of 2 pixels; each event renders, as in the live modeller.
 Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double* surface,
-           std::vector<double>& floor, std::vector<double>& t) {
+           Stats* stillFrame, std::vector<double>& floor, std::vector<double>& t) {
   hw::Modeller& m = w.modeller();
   human::testing::Places at(m);
   human::testing::EventScript e(w.parts().interactor);
@@ -80,7 +82,13 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
   e.move(p.x(), p.y());
   e.press(hw::Button::Left);
   e.timer();
-  std::vector<double> s;
+  std::vector<double> s, still;
+  for (int k = 0; k < std::max(4, frames / 6); ++k) {
+    const auto t0 = Clock::now();
+    w.window()->Render();
+    still.push_back(seconds(t0));
+  }
+  *stillFrame = stats(still);
   for (int k = 0; k < frames; ++k) {
     const int dx = (k / 20) % 2 ? -2 : 2;
     floor.push_back(emptyFrame(w));
@@ -91,6 +99,37 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
   }
   e.release(hw::Button::Left);
   *surface = stats(s).median;
+  return stats(t);
+}
+
+// The model side of the same drag: each motion event with the window's render switched off, so
+// what is timed is the Editor, SHAPE at the joints and bringing the scene's data up to date
+// (the tessellation, the grid curves, the VTK arrays), not llvmpipe.
+Stats modelSide(hw::ModellerWindow& w, const std::string& segment, int frames) {
+  hw::Modeller& m = w.modeller();
+  human::testing::Places at(m);
+  human::testing::EventScript e(w.interactor());
+  const Eigen::Vector2i p = at.findSegment(hw::View::Front, segment);
+  e.move(p.x(), p.y());
+  e.press(hw::Button::Left);
+  e.timer();
+  m.setRenderEnabled(false);
+  const uint64_t revision = m.editor().revision();
+  std::vector<double> t;
+  for (int k = 0; k < frames; ++k) {
+    const int dx = (k / 20) % 2 ? -2 : 2;
+    const auto t0 = Clock::now();
+    e.move(e.x() + dx, e.y() + (k % 40 < 20 ? 1 : -1));
+    t.push_back(seconds(t0));
+  }
+  if (m.editor().revision() - revision < static_cast<uint64_t>(frames)) {
+    std::fprintf(stderr, "human_edit_bench: the drag of %s did not edit on every event\n",
+                 segment.c_str());
+    std::exit(1);
+  }
+  e.release(hw::Button::Left);
+  m.setRenderEnabled(true);
+  m.render();
   return stats(t);
 }
 
@@ -105,6 +144,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--samples")) samples = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--segment")) only = argv[++i];
   }
+  const bool modelOnly = argc > 1 && !std::strcmp(argv[argc - 1], "--model-only");
   human::testing::ensureXServer();
   hw::ModellerOptions options;
   options.slotDirectory = "/nonexistent";
@@ -140,7 +180,17 @@ int main(int argc, char** argv) {
     double surface = 0;
     std::vector<double> floor;
     std::vector<double> dragged;
-    const Stats d = drag(w, segment, frames, &surface, floor, dragged);
+    if (modelOnly) {
+      const Stats model = modelSide(w, segment, frames);
+      std::printf("%-28s model side of a frame (no render) %6.3f ms %6.3f ms %6.3f ms\n", segment,
+                  1e3 * model.median, 1e3 * model.p90, 1e3 * model.max);
+      m.execute("mode.cancel", 0, 0);
+      continue;
+    }
+    Stats still;
+    const Stats d = drag(w, segment, frames, &surface, &still, floor, dragged);
+    m.execute("mode.cancel", 0, 0);
+    const Stats model = modelSide(w, segment, frames);
     std::vector<double> ratios;
     for (size_t k = 0; k < floor.size(); ++k) ratios.push_back(dragged[k] / floor[k]);
     const double ratio = stats(ratios).median;
@@ -148,6 +198,9 @@ int main(int argc, char** argv) {
     char label[96];
     std::snprintf(label, sizeof label, "MOVE JOINT drag, %s", segment);
     row(label, d);
+    row("  the same views, nothing moving", still);
+    std::printf("%-44s %6.3f ms %6.3f ms %6.3f ms\n", "  model side of a frame (no render)",
+                1e3 * model.median, 1e3 * model.p90, 1e3 * model.max);
     std::snprintf(label, sizeof label, "  empty scene, frames taken in between");
     row(label, f);
     std::printf(

@@ -223,9 +223,10 @@ TEST(Editor, AnInsertedRingLiesOnTheSurfaceItWasInsertedInto) {
 TEST(Editor, TheShapeHookRunsAfterEveryPostureChange) {
   Editor e(figure());
   std::vector<int> calls;
-  e.setShapeHook([&](Body& body, int s) {
+  e.setShapeHook([&](Body& body, int s, BodyChange& changed) {
     calls.push_back(s);
     body.segment(s).rings[1].tilt = body.segment(s).pose.x() / 2;  // a stand-in for SHAPE
+    changed.shaped(s, 1);
   });
   const int knee = e.body().find("right_shank");
   e.rotateJoint(knee, Vector3d(0.4, 0, 0));

@@ -20,7 +20,7 @@ double zoomFactor(int sign) { return sign > 0 ? kZoomStep : 1 / kZoomStep; }
 // Moves the picked control point by a world displacement.
 void movePickedPoint(Modeller& m, const Eigen::Vector3d& world) {
   const Selection& s = m.selection();
-  const Eigen::Isometry3d w = m.editor().body().worldTransforms()[s.segment];
+  const Eigen::Isometry3d& w = m.scene().world()[s.segment];
   m.editor().movePoint(s.segment, s.ring, s.point, w.linear().transpose() * world);
 }
 

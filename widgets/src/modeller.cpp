@@ -72,9 +72,9 @@ Modeller::Modeller(vtkRenderWindow* window, human::Document document, ModellerOp
   menu_ = std::make_unique<PopupMenu>(hud_);
   glyph_ = std::make_unique<CursorGlyph>(hud_);
 
-  scene_->update(editor().body(), true);
+  editor().takeChange();
+  scene_->update(editor().body());
   sceneRevision_ = editor().revision();
-  sceneTopology_ = editor().topologyRevision();
   fitViews();
   updateStatus();
 }
@@ -399,15 +399,14 @@ void Modeller::unpick() {
 void Modeller::afterEdit() {
   const human::Body& body = editor().body();
   if (editor().revision() != sceneRevision_) {
-    const bool topology = editor().topologyRevision() != sceneTopology_;
-    if (!validSelection(body, selection_)) unpick();
-    scene_->update(body, topology);
+    // The scene follows the Editor's record of what changed; then the selection is checked.
+    scene_->update(body, editor().takeChange());
     sceneRevision_ = editor().revision();
-    sceneTopology_ = editor().topologyRevision();
+    if (!validSelection(body, selection_)) unpick();
     if (!selection_.empty()) select(selection_, pickView_);
   }
   if (mode_ == Mode::MoveJoint && selection_.segment >= 0) {
-    const Eigen::Isometry3d turning = body.worldTransforms()[selection_.segment];
+    const Eigen::Isometry3d turning = scene_->world()[selection_.segment];
     Eigen::Isometry3d fixed = turning;
     fixed.linear() =
         turning.linear() * jointRotation(body.segment(selection_.segment).pose).transpose();

@@ -179,7 +179,7 @@ class Modeller {
   Eigen::Vector3d pivot_ = Eigen::Vector3d::Zero();  // MOVE OBJECT turns about it
   int slot_ = 0;
   std::vector<bool> slotReadable_;
-  uint64_t sceneRevision_ = 0, sceneTopology_ = 0;
+  uint64_t sceneRevision_ = 0;
   bool quit_ = false, quitAsked_ = false;
   bool renderEnabled_ = true;
   std::string info_, buttons_, message_;

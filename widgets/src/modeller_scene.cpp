@@ -134,27 +134,55 @@ ModellerScene::ModellerScene(ViewLayout& layout, int samples, int dragSamples)
   layout_.addOverlayProp(axes_);
 }
 
+const human::Body& ModellerScene::noBody() {
+  static const human::Body empty;
+  return empty;
+}
+
 bool ModellerScene::shown(int segment) const {
   return shown_.empty() ||
          (segment >= 0 && segment < static_cast<int>(shown_.size()) && shown_[segment]);
 }
 
-void ModellerScene::update(const human::Body& body, bool topology) {
-  body_ = body;
-  world_ = body_.worldTransforms();
-  if (static_cast<int>(shown_.size()) != body_.size()) shown_.clear();
-  updateSurface(topology);
-  updateGrid();
-  updateSkeletonAndPoints();
+void ModellerScene::update(const human::Body& body) {
+  human::BodyChange all;
+  all.everything();
+  update(body, all);
+}
+
+void ModellerScene::update(const human::Body& body, const human::BodyChange& change) {
+  const bool fresh = body_ != &body || body.size() != static_cast<int>(world_.size());
+  human::BodyChange c = change;
+  if (fresh) c.everything();
+  body_ = &body;
+  world_ = body.worldTransforms();  // the one pass of this event
+  if (static_cast<int>(shown_.size()) != body.size()) shown_.clear();
+  updateSurface(c);
+  if (c.rebuild()) {
+    rebuildGrid();
+  } else {
+    const auto t = Clock::now();
+    if (human::updateGridCurves(body, world_, c, grid_)) {
+      updateGrid();
+    } else {
+      updateGridPoints();
+    }
+    gridSeconds_ = since(t);
+  }
+  updateSkeletonAndPoints(c.rebuild());
   updateHighlight();
-  recolour();
   applyVisibility();
 }
 
-void ModellerScene::updateSurface(bool topology) {
+void ModellerScene::updateSurface(const human::BodyChange& change) {
   const auto t = Clock::now();
   human::Tessellator& tess = dragging_ ? coarse_ : tess_;
-  const human::Mesh& mesh = topology ? tess.build(body_) : tess.update(body_);
+  // The tessellator not shown keeps what it missed, for when it is shown again.
+  human::BodyChange& missed = dragging_ ? coarseMissed_ : fineMissed_;
+  (dragging_ ? fineMissed_ : coarseMissed_).merge(change);
+  missed.merge(change);
+  const human::Mesh& mesh = tess.update(*body_, missed);
+  missed.clear();
   if (active_ != &tess) {
     active_ = &tess;
     trianglesStale_ = true;
@@ -182,7 +210,7 @@ void ModellerScene::updateSurface(bool topology) {
   }
   pts->Modified();
   normals->Modified();
-  if (trianglesStale_ || topology || tess.stats().full) updateTriangles();
+  if (trianglesStale_ || tess.stats().full) updateTriangles();
   surfaceSeconds_ = since(t);
 }
 
@@ -205,9 +233,29 @@ void ModellerScene::updateTriangles() {
   trianglesStale_ = false;
 }
 
-void ModellerScene::updateGrid() {
+void ModellerScene::rebuildGrid() {
   const auto t = Clock::now();
-  grid_ = human::gridCurves(body_, dragging_ ? kDragGridSamples : kGridSamples, shown_);
+  grid_ = human::gridCurves(*body_, world_, dragging_ ? kDragGridSamples : kGridSamples, shown_);
+  updateGrid();
+  gridSeconds_ = since(t);
+}
+
+void ModellerScene::updateGridPoints() {
+  // The layout is the same: only the points of the chains evaluated again, and their colours.
+  vtkPoints* pts = gridData_->GetPoints();
+  float* p = static_cast<float*>(pts->GetVoidPointer(0));
+  for (human::GridCurves::ChainSpan& span : grid_.chains) {
+    if (!span.dirty) continue;
+    for (int i = span.firstPoint; i < span.firstPoint + span.pointCount; ++i) {
+      for (int k = 0; k < 3; ++k) p[3 * i + k] = static_cast<float>(grid_.points[i][k]);
+    }
+    recolour(span.firstCurve, span.firstCurve + span.curveCount);
+    span.dirty = false;
+  }
+  pts->Modified();
+}
+
+void ModellerScene::updateGrid() {
   vtkSmartPointer<vtkPoints> pts = floatPoints();
   pts->SetNumberOfPoints(static_cast<vtkIdType>(grid_.points.size()));
   for (size_t i = 0; i < grid_.points.size(); ++i) {
@@ -215,8 +263,10 @@ void ModellerScene::updateGrid() {
   }
   vtkNew<vtkCellArray> lines;
   gridCellCurve_.clear();
+  curveFirstCell_.assign(grid_.curves.size() + 1, 0);
   for (size_t c = 0; c < grid_.curves.size(); ++c) {
     const human::GridCurves::Curve& curve = grid_.curves[c];
+    curveFirstCell_[c] = static_cast<int>(gridCellCurve_.size());
     if (hidden_.count({curve.segment, curve.ring, curve.point})) continue;
     const int segments = curve.closed ? curve.count : curve.count - 1;
     for (int k = 0; k < segments; ++k) {
@@ -225,16 +275,23 @@ void ModellerScene::updateGrid() {
       gridCellCurve_.push_back(static_cast<int>(c));
     }
   }
+  curveFirstCell_.back() = static_cast<int>(gridCellCurve_.size());
   gridData_->SetPoints(pts);
   gridData_->SetLines(lines);
   for (auto& colours : gridColours_) colours->SetNumberOfTuples(lines->GetNumberOfCells());
-  gridSeconds_ = since(t);
+  for (human::GridCurves::ChainSpan& span : grid_.chains) span.dirty = false;
+  recolour();
 }
 
-void ModellerScene::recolour() {
-  vtkCellArray* lines = gridData_->GetLines();
+void ModellerScene::recolour() { recolour(0, static_cast<int>(grid_.curves.size())); }
+
+void ModellerScene::recolour(int firstCurve, int endCurve) {
+  if (firstCurve >= endCurve || curveFirstCell_.empty()) return;
+  const human::Body& body = *body_;
   vtkPoints* pts = gridData_->GetPoints();
-  const vtkIdType cells = lines->GetNumberOfCells();
+  // Every line cell is two points first + k, first + k + 1 (mod the curve) of its curve.
+  const float* p = static_cast<const float*>(pts->GetVoidPointer(0));
+  const vtkIdType cellBegin = curveFirstCell_[firstCurve], cellEnd = curveFirstCell_[endCurve];
   for (int v = 0; v < 4; ++v) {
     vtkCamera* camera = layout_.camera(static_cast<View>(v));
     Eigen::Vector3d eye, dop;
@@ -242,15 +299,15 @@ void ModellerScene::recolour() {
     camera->GetDirectionOfProjection(dop.data());
     const bool parallel = camera->GetParallelProjection();
     unsigned char* out = gridColours_[v]->GetPointer(0);
-    vtkIdType npts;
-    const vtkIdType* ids;
-    lines->InitTraversal();
-    for (vtkIdType c = 0; c < cells && lines->GetNextCell(npts, ids); ++c) {
-      Eigen::Vector3d a, b;
-      pts->GetPoint(ids[0], a.data());
-      pts->GetPoint(ids[1], b.data());
+    for (vtkIdType c = cellBegin; c < cellEnd; ++c) {
+      const int curve = gridCellCurve_[c];
+      const human::GridCurves::Curve& cu = grid_.curves[curve];
+      const int k = static_cast<int>(c) - curveFirstCell_[curve];
+      const float* fa = p + 3 * (cu.first + k);
+      const float* fb = p + 3 * (cu.first + (k + 1) % cu.count);
+      const Eigen::Vector3d a(fa[0], fa[1], fa[2]), b(fb[0], fb[1], fb[2]);
       const Eigen::Vector3d mid = (a + b) / 2;
-      const int s = grid_.curves[gridCellCurve_[c]].segment;
+      const int s = cu.segment;
       const Eigen::Vector3d o = world_[s].translation();
       const Eigen::Vector3d d = world_[s].linear().col(2);
       const Eigen::Vector3d e = parallel ? Eigen::Vector3d(-dop) : (eye - mid).normalized();
@@ -259,14 +316,14 @@ void ModellerScene::recolour() {
       const Eigen::Vector3d across = e - e.dot(d) * d;
       const bool front = across.norm() > 0.1
                              ? (mid - o).dot(across) > 0
-                             : (mid - (o + 0.5 * body_.segment(s).length * d)).dot(e) > 0;
+                             : (mid - (o + 0.5 * body.segment(s).length * d)).dot(e) > 0;
       std::copy(front ? kFront : kBack, (front ? kFront : kBack) + 3, out + 3 * c);
     }
     gridColours_[v]->Modified();
   }
 }
 
-void ModellerScene::updateSkeletonAndPoints() {
+void ModellerScene::updateSkeletonAndPoints(bool rebuild) {
   // Segments: a line from the proximal to the distal joint; cell data "segment".
   vtkSmartPointer<vtkPoints> sp = floatPoints();
   vtkNew<vtkCellArray> lines, dots;
@@ -279,10 +336,10 @@ void ModellerScene::updateSkeletonAndPoints() {
     dots->InsertNextCell(1, &id);
   };
   std::vector<int> lineSegment;
-  for (int i = 0; i < body_.size(); ++i) {
+  for (int i = 0; i < body_->size(); ++i) {
     if (!shown(i)) continue;
     const Eigen::Vector3d a = world_[i].translation();
-    const Eigen::Vector3d b = world_[i] * Eigen::Vector3d(0, 0, body_.segment(i).length);
+    const Eigen::Vector3d b = world_[i] * Eigen::Vector3d(0, 0, body_->segment(i).length);
     const vtkIdType ia = sp->InsertNextPoint(a.data()), ib = sp->InsertNextPoint(b.data());
     const vtkIdType ids[2] = {ia, ib};
     lines->InsertNextCell(2, ids);
@@ -301,24 +358,40 @@ void ModellerScene::updateSkeletonAndPoints() {
   skeletonData_->GetCellData()->AddArray(segmentIds);
 
   // Control points; a pole ring (all its points at one place) is one dot.
-  vtkSmartPointer<vtkPoints> pp = floatPoints();
-  vtkNew<vtkCellArray> verts;
-  pointIds_.clear();
-  for (int i = 0; i < body_.size(); ++i) {
+  std::vector<std::tuple<int, int, int>> ids;
+  std::vector<Eigen::Vector3d> at;
+  ids.reserve(pointIds_.size());
+  at.reserve(pointIds_.size());
+  for (int i = 0; i < body_->size(); ++i) {
     if (!shown(i)) continue;
-    const human::Segment& s = body_.segment(i);
+    const human::Segment& s = body_->segment(i);
     for (int r = 0; r < static_cast<int>(s.rings.size()); ++r) {
       const human::Ring& ring = s.rings[r];
       const bool pole = ring.sx == 0 && ring.sy == 0;
       const int n = pole ? std::min<int>(1, ring.points.size()) : ring.points.size();
       for (int j = 0; j < n; ++j) {
-        const Eigen::Vector3d w = world_[i] * ring.point(j);
-        const vtkIdType id = pp->InsertNextPoint(w.data());
-        verts->InsertNextCell(1, &id);
-        pointIds_.emplace_back(i, r, j);
+        at.push_back(world_[i] * ring.point(j));
+        ids.emplace_back(i, r, j);
       }
     }
   }
+  vtkPoints* old = pointsData_->GetPoints();
+  if (!rebuild && ids == pointIds_ && old && old->GetNumberOfPoints() == vtkIdType(at.size())) {
+    // The same dots: move them in place.
+    float* p = static_cast<float*>(old->GetVoidPointer(0));
+    for (size_t k = 0; k < at.size(); ++k) {
+      for (int c = 0; c < 3; ++c) p[3 * k + c] = static_cast<float>(at[k][c]);
+    }
+    old->Modified();
+    return;
+  }
+  vtkSmartPointer<vtkPoints> pp = floatPoints();
+  vtkNew<vtkCellArray> verts;
+  for (const Eigen::Vector3d& w : at) {
+    const vtkIdType id = pp->InsertNextPoint(w.data());
+    verts->InsertNextCell(1, &id);
+  }
+  pointIds_ = std::move(ids);
   pointsData_->SetPoints(pp);
   pointsData_->SetVerts(verts);
 }
@@ -332,10 +405,10 @@ void ModellerScene::updateHighlight() {
   vtkSmartPointer<vtkPoints> pts = floatPoints();
   vtkNew<vtkCellArray> lines, verts;
   const Selection& s = highlighted_;
-  const bool valid = s.segment >= 0 && s.segment < body_.size();
+  const bool valid = s.segment >= 0 && s.segment < body_->size();
   if (valid && (s.kind == Selection::Kind::Segment || s.kind == Selection::Kind::VerticalCurve)) {
     addLine(pts, lines, world_[s.segment].translation(),
-            world_[s.segment] * Eigen::Vector3d(0, 0, body_.segment(s.segment).length));
+            world_[s.segment] * Eigen::Vector3d(0, 0, body_->segment(s.segment).length));
   }
   if (valid && s.kind != Selection::Kind::Segment) {
     // The ring curve (for a ring or a point) or the vertical curve.
@@ -389,12 +462,11 @@ void ModellerScene::setShownSegments(std::vector<char> shown) {
   if (shown == shown_) return;
   shown_ = std::move(shown);
   trianglesStale_ = true;
-  if (body_.size() == 0) return;
+  if (body_->size() == 0) return;
   updateTriangles();
-  updateGrid();
-  updateSkeletonAndPoints();
+  rebuildGrid();
+  updateSkeletonAndPoints(true);
   updateHighlight();
-  recolour();
 }
 
 void ModellerScene::setSurfaceVisible(bool on) {
@@ -410,11 +482,10 @@ void ModellerScene::setGridVisible(bool on) {
 void ModellerScene::setDragDetail(bool dragging) {
   if (dragging == dragging_) return;
   dragging_ = dragging;
-  if (body_.size() > 0) {
-    updateSurface(false);
-    updateGrid();
+  if (body_->size() > 0) {
+    updateSurface(human::BodyChange());  // what the other tessellator missed
+    rebuildGrid();
     updateHighlight();
-    recolour();
   }
   applyVisibility();
 }
@@ -442,14 +513,12 @@ void ModellerScene::hideCurve(const Selection& curve) {
   }
   updateGrid();
   updateHighlight();
-  recolour();
 }
 
 void ModellerScene::showAllCurves() {
   hidden_.clear();
   updateGrid();
   updateHighlight();
-  recolour();
 }
 
 Selection ModellerScene::pointOfCell(vtkIdType cell) const {
@@ -487,8 +556,8 @@ Selection ModellerScene::segmentOfCell(vtkIdType cell) const {
 }
 
 Eigen::Vector3d ModellerScene::anchor(const Selection& s) const {
-  if (s.segment < 0 || s.segment >= body_.size()) return Eigen::Vector3d::Zero();
-  const human::Segment& seg = body_.segment(s.segment);
+  if (s.segment < 0 || s.segment >= body_->size()) return Eigen::Vector3d::Zero();
+  const human::Segment& seg = body_->segment(s.segment);
   const bool ring = s.ring >= 0 && s.ring < static_cast<int>(seg.rings.size());
   if (s.kind == Selection::Kind::Point && ring && s.point >= 0 &&
       s.point < static_cast<int>(seg.rings[s.ring].points.size())) {

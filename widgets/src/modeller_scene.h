@@ -31,9 +31,12 @@ class ModellerScene {
   ModellerScene(const ModellerScene&) = delete;
   ModellerScene& operator=(const ModellerScene&) = delete;
 
-  /// Brings every actor up to date with the body. `topology` forces a full rebuild (after a
-  /// ring was inserted or deleted).
-  void update(const human::Body& body, bool topology = false);
+  /// Shows `body` (kept by reference: it must outlive the scene or the next update) and
+  /// builds every actor from scratch.
+  void update(const human::Body& body);
+  /// Brings every actor up to date after `change` (the Editor's record of what changed since
+  /// the last update): only what it names is evaluated again; what moved rigidly is moved.
+  void update(const human::Body& body, const human::BodyChange& change);
   /// Recomputes each view's front/back colours (after a camera moved).
   void recolour();
 
@@ -77,7 +80,9 @@ class ModellerScene {
 
   /// World position of a selected point, the centre of a ring or the middle of a segment.
   Eigen::Vector3d anchor(const Selection& s) const;
-  const human::Body& body() const { return body_; }
+  const human::Body& body() const { return *body_; }
+  /// World transform of every segment, as of the last update.
+  const std::vector<Eigen::Isometry3d>& world() const { return world_; }
   const human::Tessellator& tessellator() const { return tess_; }
   /// Bounds of everything drawn (xmin, xmax, ymin, ymax, zmin, zmax).
   void bounds(double out[6]) const;
@@ -87,22 +92,28 @@ class ModellerScene {
   double lastGridSeconds() const { return gridSeconds_; }
 
  private:
-  void updateSurface(bool topology);
+  static const human::Body& noBody();
+  void updateSurface(const human::BodyChange& change);
   void updateTriangles();
-  void updateGrid();
-  void updateSkeletonAndPoints();
+  void rebuildGrid();       // the curves evaluated again, then updateGrid()
+  void updateGrid();        // the VTK lines and colours from the curves
+  void updateGridPoints();  // the points of the chains updateGridCurves evaluated again
+  void recolour(int firstCurve, int endCurve);
+  void updateSkeletonAndPoints(bool rebuild);
   void updateHighlight();
   void applyVisibility();
   bool shown(int segment) const;
 
   ViewLayout& layout_;
-  human::Body body_;
+  const human::Body* body_ = &noBody();
   std::vector<Eigen::Isometry3d> world_;
   human::Tessellator tess_, coarse_;
-  const human::Tessellator* active_ = nullptr;  // the one whose mesh the surface shows
+  human::BodyChange fineMissed_, coarseMissed_;  // changes the tessellator not shown missed
+  const human::Tessellator* active_ = nullptr;   // the one whose mesh the surface shows
   human::GridCurves grid_;
-  std::vector<int> gridCellCurve_;  // line cell -> curve index in grid_
-  std::vector<int> pointCell_;      // vertex cell -> (segment, ring, point) packed below
+  std::vector<int> gridCellCurve_;   // line cell -> curve index in grid_
+  std::vector<int> curveFirstCell_;  // curve index -> its first line cell (one more at the end)
+  std::vector<int> pointCell_;       // vertex cell -> (segment, ring, point) packed below
   std::vector<std::tuple<int, int, int>> pointIds_;
   std::vector<char> shown_;
   std::set<std::tuple<int, int, int>> hidden_;  // (segment, ring, point) with -1 for "none"

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "human/body.h"
+#include "human/change.h"
 #include "human/shapes.h"
 
 namespace human {
@@ -34,7 +35,11 @@ class Editor {
   bool end();
   /// Closes the command and puts back everything it changed; nothing is recorded.
   void cancel();
-  bool inCommand() const { return depth_ > 0; }
+
+  /// What changed in the body since the last takeChange() (edits, cancel, undo, redo).
+  const BodyChange& pendingChange() const { return pending_; }
+  /// Returns what changed since the last call and starts a new record.
+  BodyChange takeChange();
 
   bool undo();
   bool redo();
@@ -62,8 +67,9 @@ class Editor {
   int mirrorPartner(int segment) const;
 
   /// Called with the body and the segment whose joint turned, after every posture change
-  /// (the hook of thesis 4.3.3 for SHAPE(orientation), issue 3). Empty by default.
-  using ShapeHook = std::function<void(Body&, int segment)>;
+  /// (the hook of thesis 4.3.3 for SHAPE(orientation)); it notes in `changed` the rings it
+  /// rewrote. Empty by default.
+  using ShapeHook = std::function<void(Body&, int segment, BodyChange& changed)>;
   void setShapeHook(ShapeHook hook) { shapeHook_ = std::move(hook); }
 
   // --- shape (a mirrored segment's edit goes to its source, mirrored; both follow) ------------
@@ -105,20 +111,24 @@ class Editor {
   class Scope;
 
   int source(int segment) const;
-  void touched(bool topology = false);
+  // Notes a change in the record of the open command and in the pending record.
+  void touched(const BodyChange& change);
   bool refuse(const std::string& why);
-  void afterPosture(int segment);
+  void afterPosture(int segment, BodyChange& change);
+  void syncMirrorsOf(int segment, int ring, BodyChange& change);
   void apply(const Command& c, bool forward);
   // Puts a segment back when a change left one of its rings invalid.
   bool keepValid(int segment, const Segment& before);
-  // After a shape edit of a source segment: validity, the mirrors, the revision.
-  bool finishShape(int segment, const Segment& before, bool topology = false);
+  // After a shape edit of a source segment: validity, the mirrors, the revision. `ring` is
+  // the ring that changed (-1: any of them).
+  bool finishShape(int segment, const Segment& before, int ring, bool topology = false);
 
   Body body_;
   Body snapshot_;  // the body when the open command began
   std::string label_;
   int depth_ = 0;
-  bool topologyInCommand_ = false;
+  BodyChange inCommand_;  // what the open command changed so far
+  BodyChange pending_;    // what changed since takeChange()
   std::vector<Command> undo_, redo_;
   uint64_t revision_ = 0, topologyRevision_ = 0;
   bool mirrorPosture_ = false;

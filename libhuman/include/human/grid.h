@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "human/body.h"
+#include "human/change.h"
 
 namespace human {
 
@@ -18,6 +19,16 @@ struct GridCurves {
   };
   std::vector<Eigen::Vector3d> points;
   std::vector<Curve> curves;
+
+  /// The curves of one chain of the body: consecutive in `curves` and in `points`.
+  struct ChainSpan {
+    Chain chain;
+    int firstPoint = 0, pointCount = 0, firstCurve = 0, curveCount = 0;
+    bool dirty = false;  ///< set by updateGridCurves when it evaluated the chain again
+  };
+  std::vector<ChainSpan> chains;
+  int samples = 1;         ///< samples a span
+  std::vector<char> show;  ///< the segments shown (empty: all)
 };
 
 /// Each ring as the closed cardinal curve through its points (`samples` samples a span; a pole
@@ -25,5 +36,15 @@ struct GridCurves {
 /// that begin at the segment's rings (so it runs on to the next segment's first ring). Both lie
 /// exactly on the patches. `show`, when not empty, has one flag a segment and selects them.
 GridCurves gridCurves(const Body& body, int samples, const std::vector<char>& show = {});
+/// The same with the body's world transforms already at hand.
+GridCurves gridCurves(const Body& body, const std::vector<Eigen::Isometry3d>& world, int samples,
+                      const std::vector<char>& show = {});
+
+/// Brings curves made by gridCurves up to date with `body` after `change` (the Editor's
+/// record): only the chains with a segment that moved or changed shape are evaluated again, in
+/// place, and marked dirty (the caller clears the marks). Returns true when the layout had to
+/// be made again (topology, or a ring that became a pole), false when only points moved.
+bool updateGridCurves(const Body& body, const std::vector<Eigen::Isometry3d>& world,
+                      const BodyChange& change, GridCurves& g);
 
 }  // namespace human

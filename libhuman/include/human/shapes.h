@@ -92,6 +92,7 @@ class JointShapes {
   void addStandard(StandardShape s);
 
  private:
+  mutable std::pair<int, int> resolved_{-1, -1};  // parent, child indices segmentsIn found
   bool prepared_ = false;
   std::vector<std::vector<double>> axes_;  // sorted distinct key values per parameter
   std::vector<int> node_;                  // grid node (row-major over axes) -> standard

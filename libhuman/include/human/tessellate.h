@@ -5,6 +5,7 @@
 
 #include "human/basis.h"
 #include "human/body.h"
+#include "human/change.h"
 #include "human/mesh.h"
 
 namespace human {
@@ -45,6 +46,9 @@ class Tessellator {
   /// Brings the mesh up to date with the body, evaluating only what changed shape. Falls back
   /// to build() when the ring or point counts, the tree or the tension changed.
   const Mesh& update(const Body& body);
+  /// The same, told what changed since the last build or update (the Editor's record), so
+  /// nothing is compared: only the rings and placements the record names are looked at.
+  const Mesh& update(const Body& body, const BodyChange& change);
   const Mesh& mesh() const;
 
   /// Work done by the last build or update.
