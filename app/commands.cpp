@@ -17,6 +17,7 @@
 #include "human/shapes.h"
 #include "human/subdivision.h"
 #include "human/tessellate.h"
+#include "human/units.h"
 #include "human/widgets/commands.h"
 #include "human/widgets/modeller_window.h"
 #include "human/widgets/private_x_server.h"
@@ -60,12 +61,12 @@ human::LoadedModel load(const std::string& path, const std::vector<PoseOverride>
           const int s = body.find(p.segment);
           if (s < 0) throw human::ModelError("no segment named \"" + p.segment + "\"");
           const human::ClampReport r = body.setPose(
-              s, Eigen::Vector3d(p.degrees[0], p.degrees[1], p.degrees[2]) * (M_PI / 180));
+              s, human::radians(Eigen::Vector3d(p.degrees[0], p.degrees[1], p.degrees[2])));
           for (const auto& c : r.items) {
             char buf[300];
             std::snprintf(buf, sizeof buf, "%s: %s %s %g degrees is outside its limits, set to %g",
                           path.c_str(), p.segment.c_str(), "rx\0ry\0rz" + 3 * c.axis,
-                          c.requested * 180 / M_PI, c.applied * 180 / M_PI);
+                          human::degrees(c.requested), human::degrees(c.applied));
             notes.push_back(buf);
           }
         }

@@ -11,11 +11,10 @@
 #include "human/model_load.h"
 #include "human/posture.h"
 #include "human/shapes.h"
+#include "human/units.h"
 
 namespace human::app {
 namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 bool parseInt(const std::string& s, long& out) {
   if (s.empty() || s.size() > 12) return false;
@@ -172,7 +171,7 @@ const Body& Sequence::pose(size_t k) {
       std::snprintf(buf, sizeof buf,
                     "frame %d: %d joint angles lie beyond the model's limits (most: '%s', by "
                     "%.1f degrees); shown as the BVH has them",
-                    last_, beyond, where.c_str(), worst / kDeg);
+                    last_, beyond, where.c_str(), degrees(worst));
       notes_.push_back(buf);
     }
   }

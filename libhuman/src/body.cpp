@@ -143,21 +143,23 @@ std::vector<Chain> Body::chains() const {
   return out;
 }
 
+std::vector<Ring> mirroredRings(std::vector<Ring> rings) {
+  for (Ring& r : rings) {
+    r.twist = -r.twist;
+    const std::vector<Eigen::Vector2d> p = r.points;
+    const int n = static_cast<int>(p.size());
+    // Reflection reverses the winding; reversing the order keeps the rings counter-clockwise.
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector2d& q = p[(n - j) % n];
+      r.points[j] = Eigen::Vector2d(-q.x(), q.y());
+    }
+  }
+  return rings;
+}
+
 void Body::syncMirrors() {
   for (Segment& s : segments_) {
-    if (s.mirrorOf < 0) continue;
-    const Segment& src = segments_.at(s.mirrorOf);
-    s.rings = src.rings;
-    for (Ring& r : s.rings) {
-      r.twist = -r.twist;
-      const std::vector<Eigen::Vector2d> p = r.points;
-      const int n = static_cast<int>(p.size());
-      // Reflection reverses the winding; reversing the order keeps the rings counter-clockwise.
-      for (int j = 0; j < n; ++j) {
-        const Eigen::Vector2d& q = p[(n - j) % n];
-        r.points[j] = Eigen::Vector2d(-q.x(), q.y());
-      }
-    }
+    if (s.mirrorOf >= 0) s.rings = mirroredRings(segments_.at(s.mirrorOf).rings);
   }
 }
 

@@ -12,12 +12,12 @@
 #include "human/posture.h"
 #include "human/shapes.h"
 #include "human/tessellate.h"
+#include "human/units.h"
 
 namespace {
 
 using human::Body;
 
-constexpr double kDeg = M_PI / 180;
 constexpr int kBits = 20;  // segment, ring and point indices each fit in 20 bits
 constexpr long long kMask = (1LL << kBits) - 1;
 
@@ -281,17 +281,17 @@ int getJointCount(void) { return g ? g->body().size() : 0; }
 Angle getRotateX(Jointid id) {
   if (!validSegment(id)) return NAN;
   gError.clear();
-  return g->body().segment(id).pose.x() / kDeg;
+  return human::degrees(g->body().segment(id).pose.x());
 }
 Angle getRotateY(Jointid id) {
   if (!validSegment(id)) return NAN;
   gError.clear();
-  return g->body().segment(id).pose.y() / kDeg;
+  return human::degrees(g->body().segment(id).pose.y());
 }
 Angle getRotateZ(Jointid id) {
   if (!validSegment(id)) return NAN;
   gError.clear();
-  return g->body().segment(id).pose.z() / kDeg;
+  return human::degrees(g->body().segment(id).pose.z());
 }
 
 Coord getJointX(Jointid id) { return jointCoord(id, 0); }
@@ -305,8 +305,9 @@ int setRotation(Jointid id, Angle rx, Angle ry) {
       return failWith("the angles must be finite numbers", -1);
     }
     human::Editor& editor = g->doc.editor();
-    const human::ClampReport rep =
-        editor.setPose(id, Eigen::Vector3d(rx * kDeg, ry * kDeg, g->body().segment(id).pose.z()));
+    const human::ClampReport rep = editor.setPose(
+        id,
+        Eigen::Vector3d(human::radians(rx), human::radians(ry), g->body().segment(id).pose.z()));
     g->changed();
     if (!editor.message().empty()) return failWith(editor.message(), -1);
     gError.clear();
@@ -343,14 +344,18 @@ ringKey previousRing(ringKey id) {
   return ringKeyOf(s, r - 1);
 }
 
-Angle getTilt(ringKey id) { return ringValue(id, &human::Ring::tilt, kDeg); }
-Angle getTwist(ringKey id) { return ringValue(id, &human::Ring::twist, kDeg); }
+Angle getTilt(ringKey id) { return ringValue(id, &human::Ring::tilt, human::kRadiansPerDegree); }
+Angle getTwist(ringKey id) { return ringValue(id, &human::Ring::twist, human::kRadiansPerDegree); }
 Coord getHeight(ringKey id) { return ringValue(id, &human::Ring::tz, 1); }
 double getScaleX(ringKey id) { return ringValue(id, &human::Ring::sx, 1); }
 double getScaleY(ringKey id) { return ringValue(id, &human::Ring::sy, 1); }
 
-int setTilt(ringKey id, Angle value) { return setRingValue(id, value, &human::Ring::tilt, kDeg); }
-int setTwist(ringKey id, Angle value) { return setRingValue(id, value, &human::Ring::twist, kDeg); }
+int setTilt(ringKey id, Angle value) {
+  return setRingValue(id, value, &human::Ring::tilt, human::kRadiansPerDegree);
+}
+int setTwist(ringKey id, Angle value) {
+  return setRingValue(id, value, &human::Ring::twist, human::kRadiansPerDegree);
+}
 int setHeight(ringKey id, Coord value) { return setRingValue(id, value, &human::Ring::tz, 1); }
 int setScaleX(ringKey id, double value) { return setRingValue(id, value, &human::Ring::sx, 1); }
 int setScaleY(ringKey id, double value) { return setRingValue(id, value, &human::Ring::sy, 1); }

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "human/tessellate.h"
+#include "human/units.h"
 
 namespace human {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 constexpr double kMinLength = 0.005, kMaxLength = 5;  // m
 constexpr double kMaxScale = 20;
 constexpr double kMaxOffset = 5;  // m, for tz and point coordinates
-constexpr double kMaxTilt = 85 * M_PI / 180;
+constexpr double kMaxTilt = radians(85.0);
 
 double wrapAngle(double a) {
   a = std::remainder(a, 2 * M_PI);  // in [-pi, pi]
@@ -30,20 +31,6 @@ bool sameLimit(const Limit& a, const Limit& b) {
 bool sameRing(const Ring& a, const Ring& b) {
   return a.tz == b.tz && a.tilt == b.tilt && a.twist == b.twist && a.sx == b.sx && a.sy == b.sy &&
          a.points == b.points;
-}
-
-// The mirror image (x -> -x) of a list of rings, as Body::syncMirrors makes it; its own inverse.
-std::vector<Ring> mirrored(std::vector<Ring> rings) {
-  for (Ring& r : rings) {
-    r.twist = -r.twist;
-    const std::vector<Eigen::Vector2d> p = r.points;
-    const int n = static_cast<int>(p.size());
-    for (int j = 0; j < n; ++j) {
-      const Eigen::Vector2d& q = p[(n - j) % n];
-      r.points[j] = Eigen::Vector2d(-q.x(), q.y());
-    }
-  }
-  return rings;
 }
 
 // The chain holding a segment and the position of its first ring in the chain's table.
@@ -303,7 +290,7 @@ void Editor::syncMirrorsOf(int segment, int ring, BodyChange& change) {
   // What Body::syncMirrors does, for the mirrors of one source only.
   for (int k = 0; k < body_.size(); ++k) {
     if (body_.segment(k).mirrorOf != segment) continue;
-    body_.segment(k).rings = mirrored(body_.segment(segment).rings);
+    body_.segment(k).rings = mirroredRings(body_.segment(segment).rings);
     change.shaped(k, ring);
   }
 }
@@ -472,7 +459,7 @@ bool Editor::applyRings(const std::map<std::string, std::vector<Ring>>& rings) {
     const int i = body_.find(name);
     const int src = source(i);
     // Rings saved from a mirrored segment are its source's, mirrored back.
-    std::vector<Ring> r = src != i ? mirrored(list) : list;
+    std::vector<Ring> r = src != i ? mirroredRings(list) : list;
     Segment& s = body_.segment(src);
     before.emplace_back(src, s);
     topology = topology || r.size() != s.rings.size();

@@ -4,13 +4,14 @@
 #include <cstdio>
 
 #include "human/io.h"
+#include "human/units.h"
 
 namespace human {
 namespace {
 
-std::string degreesText(double radians) {
+std::string degreesText(double angle) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", radians * 180 / M_PI);
+  std::snprintf(buf, sizeof buf, "%g", degrees(angle));
   return buf;
 }
 

@@ -28,6 +28,27 @@ void appendRings(std::vector<double>& state, const std::vector<Ring>& rings) {
   }
 }
 
+// The "parameters" list: 1 to 4 distinct names of rx, ry, rz, parent_rz.
+std::vector<ShapeParameter> readParameters(const Reader& rd, const Value& params) {
+  rd.expectType(params, Type::Array, "\"parameters\"");
+  if (params.items.empty() || params.items.size() > 4) {
+    rd.fail(params, "\"parameters\" must name 1 to 4 of rx, ry, rz, parent_rz");
+  }
+  std::vector<ShapeParameter> out;
+  for (const Value& p : params.items) {
+    rd.expectType(p, Type::String, "a parameter");
+    ShapeParameter sp;
+    if (!parseShapeParameter(p.string, &sp)) {
+      rd.fail(p, "unknown parameter \"" + p.string + "\" (known: rx, ry, rz, parent_rz)");
+    }
+    for (ShapeParameter o : out) {
+      if (o == sp) rd.fail(p, "the parameter \"" + p.string + "\" appears twice");
+    }
+    out.push_back(sp);
+  }
+  return out;
+}
+
 }  // namespace
 
 JointShapes parseJointShapes(const std::string& text, const std::string& name) {
@@ -46,22 +67,7 @@ JointShapes parseJointShapes(const std::string& text, const std::string& name) {
   const Value& parent = rd.require(doc, "parent", "the standard-shape file");
   rd.expectType(parent, Type::String, "\"parent\"");
   js.parent = parent.string;
-  const Value& params = rd.require(doc, "parameters", "the standard-shape file");
-  rd.expectType(params, Type::Array, "\"parameters\"");
-  if (params.items.empty() || params.items.size() > 4) {
-    rd.fail(params, "\"parameters\" must name 1 to 4 of rx, ry, rz, parent_rz");
-  }
-  for (const Value& p : params.items) {
-    rd.expectType(p, Type::String, "a parameter");
-    ShapeParameter sp;
-    if (!parseShapeParameter(p.string, &sp)) {
-      rd.fail(p, "unknown parameter \"" + p.string + "\" (known: rx, ry, rz, parent_rz)");
-    }
-    for (ShapeParameter o : js.parameters) {
-      if (o == sp) rd.fail(p, "the parameter \"" + p.string + "\" appears twice");
-    }
-    js.parameters.push_back(sp);
-  }
+  js.parameters = readParameters(rd, rd.require(doc, "parameters", "the standard-shape file"));
   if (const Value* m = doc.find("interpolator")) {
     rd.expectType(*m, Type::String, "\"interpolator\"");
     if (!parseInterpolator(m->string, &js.method)) {

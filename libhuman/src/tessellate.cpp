@@ -130,6 +130,18 @@ struct Tessellator::Impl {
   std::vector<int> parents;
   double tension = 0;
 
+  std::vector<std::pair<int, int>> written;  // vertex ranges the last build or update wrote
+
+  // Notes a range of vertices written, joined with the previous one when they touch.
+  void wrote(int begin, int end) {
+    if (begin >= end) return;
+    if (!written.empty() && written.back().second == begin) {
+      written.back().second = end;
+    } else {
+      written.emplace_back(begin, end);
+    }
+  }
+
   // Re-evaluates the bands whose rings changed or whose segments moved relative to each other,
   // moves the rest rigidly.
   const Mesh& apply(Tessellator& self, const Body& body,
@@ -432,6 +444,7 @@ Tessellator::~Tessellator() = default;
 
 const Mesh& Tessellator::mesh() const { return impl_->mesh; }
 const Tessellator::Stats& Tessellator::stats() const { return impl_->stats; }
+const std::vector<std::pair<int, int>>& Tessellator::written() const { return impl_->written; }
 int Tessellator::samples() const { return impl_->samples; }
 
 const Mesh& Tessellator::build(const Body& body) {
@@ -445,6 +458,7 @@ const Mesh& Tessellator::build(const Body& body) {
   const std::vector<Eigen::Isometry3d> world = body.worldTransforms();
   d.stats = Stats();
   d.stats.full = true;
+  d.written.assign(1, {0, static_cast<int>(d.mesh.positions.size())});
   for (size_t c = 0; c < d.chains.size(); ++c) {
     const ChainInfo& ci = d.chains[c];
     const ChainTable t = chainTable(body, ci.chain, world);
@@ -532,6 +546,7 @@ const Mesh& Tessellator::Impl::apply(Tessellator& self, const Body& body,
   // shape it changed; then only its owner's motion is applied to what it made before.
   constexpr int kMaxRigidMoves = 256;  // re-evaluate now and then so rounding cannot build up
   d.stats = Stats();
+  d.written.clear();
   for (size_t c = 0; c < d.chains.size(); ++c) {
     const ChainInfo& ci = d.chains[c];
     std::optional<ChainTable> table;
@@ -552,10 +567,12 @@ const Mesh& Tessellator::Impl::apply(Tessellator& self, const Body& body,
         d.evaluate(ci, *table, bi);
         bi.rigidMoves = 0;
         d.stats.patchesEvaluated += ci.n;
+        d.wrote(bi.vertexBegin, bi.vertexEnd);
       } else if (!(world[bi.owner].matrix() == d.snap[bi.owner].world.matrix())) {
         d.transformBand(bi, world[bi.owner] * d.snap[bi.owner].world.inverse());
         ++bi.rigidMoves;
         d.stats.patchesTransformed += ci.n;
+        d.wrote(bi.vertexBegin, bi.vertexEnd);
       }
     }
   }

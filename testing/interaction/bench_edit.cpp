@@ -83,12 +83,6 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
   e.press(hw::Button::Left);
   e.timer();
   std::vector<double> s, still;
-  for (int k = 0; k < std::max(4, frames / 6); ++k) {
-    const auto t0 = Clock::now();
-    w.window()->Render();
-    still.push_back(seconds(t0));
-  }
-  *stillFrame = stats(still);
   for (int k = 0; k < frames; ++k) {
     const int dx = (k / 20) % 2 ? -2 : 2;
     floor.push_back(emptyFrame(w));
@@ -97,6 +91,13 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
     t.push_back(seconds(t0));
     s.push_back(m.scene().lastSurfaceSeconds() + m.scene().lastGridSeconds());
   }
+  // The same views again with nothing moving: what drawing them costs without any update.
+  for (int k = 0; k < std::max(4, frames / 6); ++k) {
+    const auto t0 = Clock::now();
+    w.parts().window->Render();
+    still.push_back(seconds(t0));
+  }
+  *stillFrame = stats(still);
   e.release(hw::Button::Left);
   *surface = stats(s).median;
   return stats(t);
@@ -108,7 +109,7 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
 Stats modelSide(hw::ModellerWindow& w, const std::string& segment, int frames) {
   hw::Modeller& m = w.modeller();
   human::testing::Places at(m);
-  human::testing::EventScript e(w.interactor());
+  human::testing::EventScript e(w.parts().interactor);
   const Eigen::Vector2i p = at.findSegment(hw::View::Front, segment);
   e.move(p.x(), p.y());
   e.press(hw::Button::Left);

@@ -304,7 +304,13 @@ TEST(Slots, APostureReadsBackAsWritten) {
   b.segment(b.find("right_forearm")).pose = Vector3d(-0.7, 0, 0.2);
   b.root.rotate(Eigen::AngleAxisd(0.3, Vector3d(1, 2, 3).normalized()));
   const PostureSlot p = parsePostureSlot(formatPostureSlot(postureOf(b)), "p.json");
-  EXPECT_LT((p.root.matrix() - b.root.matrix()).norm(), 1e-14) << "the root is written as angles";
+  // (A plain Matrix4d difference's norm trips a false -Wmaybe-uninitialized in GCC 12's AVX-512
+  // intrinsics: compare element by element.)
+  double gap = 0;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) gap = std::max(gap, std::abs(p.root(i, j) - b.root(i, j)));
+  }
+  EXPECT_LT(gap, 1e-14) << "the root is written as angles";
   ASSERT_EQ(p.poses.size(), static_cast<size_t>(b.size()));
   EXPECT_LT((p.poses.at("right_forearm") - Vector3d(-0.7, 0, 0.2)).norm(), 1e-15);
 }

@@ -2,16 +2,16 @@
 
 #include <cmath>
 
+#include "human/units.h"
 #include "modeller.h"
 
 namespace human::widgets {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
-constexpr double kAnglePerPixel = 0.5 * kDeg;  // MOVE JOINT, tilt, twist, MOVE OBJECT
-constexpr double kAngleStep = 5 * kDeg;        // the buttons' step for an angle
-constexpr double kScalePerPixel = 0.003;       // factor exp(k * pixels) for sizes
-constexpr double kScaleStep = 1.05;            // the buttons' step for a size
+constexpr double kAnglePerPixel = radians(0.5);  // MOVE JOINT, tilt, twist, MOVE OBJECT
+constexpr double kAngleStep = radians(5.0);      // the buttons' step for an angle
+constexpr double kScalePerPixel = 0.003;         // factor exp(k * pixels) for sizes
+constexpr double kScaleStep = 1.05;              // the buttons' step for a size
 constexpr double kZoomStep = 1.1;
 constexpr int kDepthStepPixels = 5;  // DRAG POINT's buttons
 

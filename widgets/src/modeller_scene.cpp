@@ -16,15 +16,12 @@
 #include <algorithm>
 #include <chrono>
 
+#include "human/widgets/grid_colour.h"
 #include "surface.h"
 
 namespace human::widgets {
 namespace {
 
-// Thesis 3.3: front half light blue, back half light red. Deep enough to read on the light
-// green background.
-constexpr unsigned char kFront[3] = {70, 130, 235};
-constexpr unsigned char kBack[3] = {230, 95, 95};
 constexpr double kHighlight[3] = {1.0, 0.85, 0.1};
 constexpr int kGridSamples = 8, kDragGridSamples = 4;  // samples a span of the grid curves
 
@@ -202,15 +199,26 @@ void ModellerScene::updateSurface(const human::BodyChange& change) {
   }
   float* p = static_cast<float*>(pts->GetVoidPointer(0));
   float* q = normals->GetPointer(0);
-  for (vtkIdType i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      p[3 * i + k] = static_cast<float>(mesh.positions[i][k]);
-      q[3 * i + k] = static_cast<float>(mesh.normals[i][k]);
+  auto copy = [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        p[3 * i + k] = static_cast<float>(mesh.positions[i][k]);
+        q[3 * i + k] = static_cast<float>(mesh.normals[i][k]);
+      }
     }
+  };
+  // Only what the tessellator wrote, unless the arrays were made afresh or showed the other one.
+  const bool all = trianglesStale_ || tess.stats().full;
+  if (all) {
+    copy(0, static_cast<int>(n));
+  } else {
+    for (const auto& [begin, end] : tess.written()) copy(begin, end);
   }
-  pts->Modified();
-  normals->Modified();
-  if (trianglesStale_ || tess.stats().full) updateTriangles();
+  if (all || !tess.written().empty()) {
+    pts->Modified();
+    normals->Modified();
+  }
+  if (all) updateTriangles();
   surfaceSeconds_ = since(t);
 }
 
@@ -294,10 +302,10 @@ void ModellerScene::recolour(int firstCurve, int endCurve) {
   const vtkIdType cellBegin = curveFirstCell_[firstCurve], cellEnd = curveFirstCell_[endCurve];
   for (int v = 0; v < 4; ++v) {
     vtkCamera* camera = layout_.camera(static_cast<View>(v));
-    Eigen::Vector3d eye, dop;
-    camera->GetPosition(eye.data());
-    camera->GetDirectionOfProjection(dop.data());
-    const bool parallel = camera->GetParallelProjection();
+    GridCamera eye;
+    camera->GetPosition(eye.eye.data());
+    camera->GetDirectionOfProjection(eye.direction.data());
+    eye.parallel = camera->GetParallelProjection();
     unsigned char* out = gridColours_[v]->GetPointer(0);
     for (vtkIdType c = cellBegin; c < cellEnd; ++c) {
       const int curve = gridCellCurve_[c];
@@ -305,19 +313,10 @@ void ModellerScene::recolour(int firstCurve, int endCurve) {
       const int k = static_cast<int>(c) - curveFirstCell_[curve];
       const float* fa = p + 3 * (cu.first + k);
       const float* fb = p + 3 * (cu.first + (k + 1) % cu.count);
-      const Eigen::Vector3d a(fa[0], fa[1], fa[2]), b(fb[0], fb[1], fb[2]);
-      const Eigen::Vector3d mid = (a + b) / 2;
-      const int s = cu.segment;
-      const Eigen::Vector3d o = world_[s].translation();
-      const Eigen::Vector3d d = world_[s].linear().col(2);
-      const Eigen::Vector3d e = parallel ? Eigen::Vector3d(-dop) : (eye - mid).normalized();
-      // The half nearer the eye, split by the plane through the segment's axis; looking along
-      // the axis, by the plane through its middle.
-      const Eigen::Vector3d across = e - e.dot(d) * d;
-      const bool front = across.norm() > 0.1
-                             ? (mid - o).dot(across) > 0
-                             : (mid - (o + 0.5 * body.segment(s).length * d)).dot(e) > 0;
-      std::copy(front ? kFront : kBack, (front ? kFront : kBack) + 3, out + 3 * c);
+      const Eigen::Vector3d mid =
+          (Eigen::Vector3d(fa[0], fa[1], fa[2]) + Eigen::Vector3d(fb[0], fb[1], fb[2])) / 2;
+      const bool front = onFrontHalf(mid, world_[cu.segment], body.segment(cu.segment).length, eye);
+      std::copy(front ? kGridFront : kGridBack, (front ? kGridFront : kGridBack) + 3, out + 3 * c);
     }
     gridColours_[v]->Modified();
   }

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "human/units.h"
+
 namespace human::widgets {
 namespace {
 
@@ -63,7 +65,7 @@ double Navigation::pixelSize(View view, const Eigen::Vector3d& at) const {
   cam->GetPosition(eye.data());
   cam->GetDirectionOfProjection(dop.data());
   const double depth = std::max((at - eye).dot(dop), 1e-3);
-  return 2 * depth * std::tan(cam->GetViewAngle() * (M_PI / 180) / 2) / heightPx;
+  return 2 * depth * std::tan(radians(cam->GetViewAngle()) / 2) / heightPx;
 }
 
 void Navigation::zoom(View view, double factor) {

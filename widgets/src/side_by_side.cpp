@@ -21,6 +21,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "human/units.h"
 #include "png_output.h"
 #include "polydata.h"
 #include "surface.h"
@@ -155,7 +156,7 @@ void renderSideBySide(const human::Body& body, const std::vector<SideBySidePanel
       fit(camera, bounds, -z, y, aspect);
       break;
     case View::Global: {
-      const double az = 35 * M_PI / 180, el = 20 * M_PI / 180;
+      const double az = radians(35.0), el = radians(20.0);
       const Eigen::Vector3d dir =
           -Eigen::Vector3d(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
       fit(camera, bounds, dir, (z - z.dot(dir) * dir).normalized(), aspect);

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <sstream>
 
+#include "human/units.h"
+
 namespace human::widgets {
 namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 std::string fmt(const char* f, double a) {
   char b[64];
@@ -47,13 +47,13 @@ std::string selectionStatus(const StatusInputs& in) {
   const human::Segment& seg = body.segment(s.segment);
   if (s.kind == Selection::Kind::Segment || s.kind == Selection::Kind::VerticalCurve ||
       in.mode == Mode::MoveJoint) {
-    o << fmt("   rx %.1f", seg.pose.x() / kDeg) << fmt("  ry %.1f", seg.pose.y() / kDeg)
-      << fmt("  rz %.1f deg", seg.pose.z() / kDeg)
-      << fmt("  (joint angle %.1f)", 180 - std::abs(seg.pose.x()) / kDeg)
+    o << fmt("   rx %.1f", degrees(seg.pose.x())) << fmt("  ry %.1f", degrees(seg.pose.y()))
+      << fmt("  rz %.1f deg", degrees(seg.pose.z()))
+      << fmt("  (joint angle %.1f)", 180 - degrees(std::abs(seg.pose.x())))
       << fmt("   length %.3f m", seg.length);
     if (seg.limits[0]) {
-      o << fmt("   rx limits %.0f", seg.limits[0]->first / kDeg)
-        << fmt("..%.0f", seg.limits[0]->second / kDeg);
+      o << fmt("   rx limits %.0f", degrees(seg.limits[0]->first))
+        << fmt("..%.0f", degrees(seg.limits[0]->second));
     }
   } else if (s.ring >= 0 && s.ring < static_cast<int>(seg.rings.size())) {
     const human::Ring& r = seg.rings[s.ring];
@@ -61,8 +61,8 @@ std::string selectionStatus(const StatusInputs& in) {
         s.point < static_cast<int>(r.points.size())) {
       o << fmt("   x %.4f", r.points[s.point].x()) << fmt("  y %.4f m", r.points[s.point].y());
     }
-    o << fmt("   tz %.4f m", r.tz) << fmt("  tilt %.1f", r.tilt / kDeg)
-      << fmt("  twist %.1f deg", r.twist / kDeg) << fmt("  sx %.3f", r.sx)
+    o << fmt("   tz %.4f m", r.tz) << fmt("  tilt %.1f", degrees(r.tilt))
+      << fmt("  twist %.1f deg", degrees(r.twist)) << fmt("  sx %.3f", r.sx)
       << fmt("  sy %.3f", r.sy);
   }
   if (seg.mirrorOf >= 0) o << "   (mirror of " << body.segment(seg.mirrorOf).name << ")";

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "human/units.h"
+
 namespace human::widgets {
 namespace {
 
@@ -232,7 +234,7 @@ void ViewLayout::fitCameras(const double bounds[6]) {
 
   // GLOBAL: from the front-right, 35 degrees round from the front and 20 degrees above. The
   // distance is the smallest at which every corner of the box is inside the frustum.
-  const double az = 35 * M_PI / 180, el = 20 * M_PI / 180;
+  const double az = radians(35.0), el = radians(20.0);
   const Eigen::Vector3d toEye(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el),
                               std::sin(el));
   const Eigen::Vector3d dir = -toEye;

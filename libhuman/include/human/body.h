@@ -49,6 +49,11 @@ struct Segment {
 /// R_y(ry) R_x(rx) R_z(rz) for angles (rx, ry, rz): twist first, then flexion, then lateral.
 Eigen::Matrix3d jointRotation(const Eigen::Vector3d& angles);
 
+/// The mirror image (x -> -x) of a list of rings, as a mirrored segment holds its source's:
+/// twists negated, points reflected and reversed so that they stay counter-clockwise. It is its
+/// own inverse.
+std::vector<Ring> mirroredRings(std::vector<Ring> rings);
+
 /// A maximal path of segments joined by one-child joints, and its rings in order.
 struct Chain {
   std::vector<int> segments;

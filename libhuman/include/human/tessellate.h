@@ -59,6 +59,9 @@ class Tessellator {
     bool full = false;
   };
   const Stats& stats() const;
+  /// The vertex ranges [begin, end) the last build or update wrote (positions and normals);
+  /// every other vertex is as it was.
+  const std::vector<std::pair<int, int>>& written() const;
   int samples() const;
 
  private:
