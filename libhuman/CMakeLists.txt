@@ -16,11 +16,14 @@ add_library(human_core
   src/shapes_io.cpp
   src/slots.cpp
   src/subdivision.cpp
+  src/surface_checks.cpp
   src/mesh_export.cpp
   src/posture.cpp
   src/read_file.cpp
   src/retarget.cpp
   src/tessellate.cpp
+  src/triangle_intersection.cpp
+  src/triangle_tree.cpp
 )
 target_include_directories(human_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

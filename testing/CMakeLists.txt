@@ -12,6 +12,7 @@ add_executable(human_unit_tests
   unit/io_test.cpp
   unit/shapes_test.cpp
   unit/subdivision_test.cpp
+  unit/surface_checks_test.cpp
   unit/posture_test.cpp
   unit/retarget_test.cpp
   unit/tessellate_test.cpp
