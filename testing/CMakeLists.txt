@@ -89,3 +89,8 @@ set_tests_properties(c_api_example_program PROPERTIES TIMEOUT 60
 if(HUMAN_SANITIZE AND TEST knee_sweep_keeps_volume_without_folding)
   set_tests_properties(knee_sweep_keeps_volume_without_folding PROPERTIES TIMEOUT 1200)
 endif()
+
+# The surface checks over the range-of-motion postures (docs/surface-checks.md): prints a table.
+add_executable(surface_report bench/surface_report.cpp)
+target_link_libraries(surface_report PRIVATE human_core)
+target_compile_definitions(surface_report PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
