@@ -146,3 +146,13 @@ set_tests_properties(compare_default_json_has_every_surface compare_bad_file_exi
   compare_bad_pose_exits_2 compare_pose_of_unknown_segment_exits_2 compare_knee_at_100_degrees
   render_bad_smoothing_exits_2 PROPERTIES TIMEOUT 60 LABELS "regression;cli")
 include(${CMAKE_CURRENT_SOURCE_DIR}/files.cmake)
+
+# The surface checks against vtkFeatureEdges, vtkPolyDataConnectivityFilter and vtkMassProperties.
+find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore IOGeometry)
+add_executable(human_surface_checks_vtk_tests surface_checks_vtk_test.cpp)
+target_link_libraries(human_surface_checks_vtk_tests PRIVATE human_core VTK::FiltersCore
+                                                     VTK::IOGeometry GTest::gtest GTest::gtest_main)
+target_compile_definitions(human_surface_checks_vtk_tests PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
+vtk_module_autoinit(TARGETS human_surface_checks_vtk_tests MODULES VTK::FiltersCore VTK::IOGeometry)
+gtest_discover_tests(human_surface_checks_vtk_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "regression;export")
