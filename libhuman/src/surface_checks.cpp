@@ -6,6 +6,7 @@
 
 #include "format_util.h"
 #include "human/basis.h"
+#include "human/compare.h"
 #include "human/mesh_export.h"
 #include "human/tessellate.h"
 #include "human/triangle_intersection.h"
@@ -219,7 +220,7 @@ double seamNormalJumpDeg(const Body& body, int samples, std::vector<double>* per
 
 double controlPointDistance(const Body& body, const Mesh& mesh, std::vector<double>* perSegment,
                             SurfaceReport::Place* worst) {
-  const TriangleTree tree(mesh.positions, mesh.triangles);
+  const TriangleDistance surface(mesh);
   const std::vector<Eigen::Isometry3d> world = body.worldTransforms();
   if (perSegment) perSegment->assign(body.size(), 0.0);
   double largest = 0;
@@ -229,7 +230,7 @@ double controlPointDistance(const Body& body, const Mesh& mesh, std::vector<doub
       const Eigen::Affine3d x = world[s] * seg.rings[r].transform();
       for (size_t j = 0; j < seg.rings[r].points.size(); ++j) {
         const Eigen::Vector2d& q = seg.rings[r].points[j];
-        const double d = tree.nearest(x * Eigen::Vector3d(q.x(), q.y(), 0)).distance;
+        const double d = surface.distance(x * Eigen::Vector3d(q.x(), q.y(), 0));
         if (perSegment) (*perSegment)[s] = std::max((*perSegment)[s], d);
         if (d > largest) {
           largest = d;

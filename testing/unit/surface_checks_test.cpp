@@ -206,13 +206,20 @@ TEST(SurfaceChecks, ThreeTrianglesOnOneEdgeAreNonManifold) {
   EXPECT_EQ(r.selfIntersections, 0);
 }
 
-TEST(SurfaceChecks, NearestPointOnTheMesh) {
-  Mesh m;
-  addBox(m, V(0, 0, 0), V(1, 1, 1));
-  const TriangleTree tree(m.positions, m.triangles);
-  EXPECT_NEAR(tree.nearest(V(0.5, 0.5, 3)).distance, 2.0, 1e-12);
-  EXPECT_NEAR(tree.nearest(V(2, 2, 0.5)).distance, std::sqrt(2.0), 1e-12);
-  EXPECT_NEAR(tree.nearest(V(0.5, 0.4, 0.3)).distance, 0.3, 1e-12);
+TEST(SurfaceChecks, ControlPointsAreAsFarAsTheSurfaceWasMoved) {
+  // The mesh pushed out along its normals by d: every ring point of the tube's middle is then d
+  // from it (the tube is thicker than d, so the offset surface has no folds).
+  Body body = models::straightTube(8, 8, 0.05, 0.4, false);
+  Tessellator tess(9);
+  Mesh mesh = tess.build(body);
+  const double d = 0.002;
+  for (size_t v = 0; v < mesh.positions.size(); ++v) mesh.positions[v] += d * mesh.normals[v];
+  std::vector<double> perSegment;
+  SurfaceReport::Place worst;
+  const double largest = controlPointDistance(body, mesh, &perSegment, &worst);
+  EXPECT_NEAR(largest, d, 0.05 * d);
+  EXPECT_EQ(worst.segment, 0);
+  EXPECT_NEAR(perSegment.at(0), largest, 0);
 }
 
 TEST(SurfaceChecks, ClosedTubeIsOneCleanSurfaceThroughItsRings) {

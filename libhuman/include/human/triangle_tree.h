@@ -1,5 +1,5 @@
-// A bounding-volume tree (axis-aligned boxes) over a mesh's triangles, for overlap and
-// nearest-point queries.
+// A bounding-volume tree (axis-aligned boxes) over a mesh's triangles, for finding the pairs of
+// triangles that may touch (nearest-point queries are compare.h's TriangleDistance).
 #pragma once
 
 #include <Eigen/Core>
@@ -10,8 +10,8 @@
 
 namespace human {
 
-/// Boxes split at the median of the longest axis, a few triangles a leaf. Keeps pointers to
-/// the arrays it was built from: they must outlive it, unchanged.
+/// Boxes split at the median of the longest axis, a few triangles a leaf. Holds the boxes
+/// only: built again when the mesh moves.
 class TriangleTree {
  public:
   TriangleTree(const std::vector<Eigen::Vector3d>& positions,
@@ -22,31 +22,17 @@ class TriangleTree {
   void overlappingPairs(const std::vector<char>& skip,
                         const std::function<void(int32_t, int32_t)>& visit) const;
 
-  struct Nearest {
-    int32_t triangle = -1;
-    Eigen::Vector3d point = Eigen::Vector3d::Zero();
-    double distance = 0;
-  };
-  /// The point of the mesh nearest to `p` (on a triangle, edges and corners included).
-  Nearest nearest(const Eigen::Vector3d& p) const;
-
  private:
   struct Node {
     Eigen::Vector3d lo, hi;
     int32_t left = -1, right = -1;  // children, or -1 for a leaf
     int32_t begin = 0, end = 0;     // leaf: range in order_
   };
-  const std::vector<Eigen::Vector3d>& positions_;
-  const std::vector<std::array<int32_t, 3>>& triangles_;
   std::vector<Node> nodes_;
   std::vector<int32_t> order_;
   std::vector<Eigen::Vector3d> lo_, hi_;  // per triangle
 
   int32_t build(int32_t begin, int32_t end, std::vector<Eigen::Vector3d>& centre);
 };
-
-/// The point of triangle abc nearest to p (Ericson, Real-Time Collision Detection 5.1.5).
-Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
 }  // namespace human
