@@ -120,11 +120,6 @@ std::vector<std::pair<int32_t, int32_t>> crossingPairs(const Mesh& mesh,
   return out;
 }
 
-double normalAngleDeg(const PatchSample& a, const PatchSample& b) {
-  const Eigen::Vector3d na = a.du.cross(a.dv), nb = b.du.cross(b.dv);
-  return std::atan2(na.cross(nb).norm(), na.dot(nb)) * 180 / M_PI;
-}
-
 // A sample where du x dv vanishes (a pole) has no normal of its own.
 bool hasNormal(const PatchSample& s) {
   return s.du.cross(s.dv).norm() > 1e-9 * s.du.norm() * s.dv.norm() && s.du.norm() > 0 &&
@@ -132,6 +127,11 @@ bool hasNormal(const PatchSample& s) {
 }
 
 }  // namespace
+
+double normalAngleDeg(const PatchSample& a, const PatchSample& b) {
+  const Eigen::Vector3d na = a.du.cross(a.dv), nb = b.du.cross(b.dv);
+  return std::atan2(na.cross(nb).norm(), na.dot(nb)) * 180 / M_PI;
+}
 
 std::vector<std::pair<int32_t, int32_t>> selfIntersectingPairs(const Mesh& mesh) {
   return crossingPairs(mesh, degenerateTriangles(mesh));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -112,6 +113,48 @@ TEST(TriangleIntersection, CoplanarTriangles) {
       trianglesIntersect(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0), V(1, 1, 0), V(2, 1, 0), V(1, 2, 0)));
 }
 
+// The separating-axis theorem, in plain doubles: closed triangles are disjoint exactly when
+// their projections onto one of 11 axes (two normals, nine edge-edge crosses) do not overlap.
+bool separatingAxisIntersect(const V* a, const V* b) {
+  std::vector<V> axes = {(a[1] - a[0]).cross(a[2] - a[0]), (b[1] - b[0]).cross(b[2] - b[0])};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      axes.push_back((a[(i + 1) % 3] - a[i]).cross(b[(j + 1) % 3] - b[j]));
+    }
+  }
+  for (const V& axis : axes) {
+    if (axis.squaredNorm() < 1e-20) continue;
+    double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
+    for (int k = 0; k < 3; ++k) {
+      alo = std::min(alo, axis.dot(a[k]));
+      ahi = std::max(ahi, axis.dot(a[k]));
+      blo = std::min(blo, axis.dot(b[k]));
+      bhi = std::max(bhi, axis.dot(b[k]));
+    }
+    if (ahi < blo || bhi < alo) return false;
+  }
+  return true;
+}
+
+TEST(TriangleIntersection, AgreesWithTheSeparatingAxisTestOnRandomTriangles) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int meeting = 0;
+  for (int k = 0; k < 20000; ++k) {
+    V a[3], b[3];
+    for (int c = 0; c < 3; ++c) {
+      a[c] = V(u(rng), u(rng), u(rng));
+      b[c] = V(u(rng), u(rng), u(rng)) + V(0.8, 0, 0);
+    }
+    const bool expected = separatingAxisIntersect(a, b);
+    meeting += expected;
+    ASSERT_EQ(trianglesIntersect(a[0], a[1], a[2], b[0], b[1], b[2]), expected) << k;
+    ASSERT_EQ(trianglesIntersect(b[2], b[0], b[1], a[1], a[0], a[2]), expected) << k;
+  }
+  EXPECT_GT(meeting, 2000);
+  EXPECT_LT(meeting, 18000);
+}
+
 TEST(TriangleIntersection, MeshNeighboursAreNotIntersections) {
   const std::vector<V> p = {V(0, 0, 0),     V(1, 0, 0),      V(0, 1, 0),     V(1, 1, 0.3),
                             V(0.2, 0.2, 0), V(0.3, 0.3, -1), V(0.3, 0.3, 1), V(-1, -1, 0)};
@@ -126,6 +169,15 @@ TEST(TriangleIntersection, MeshNeighboursAreNotIntersections) {
   const int pierce[3] = {0, 5, 6};
   EXPECT_TRUE(meshTrianglesIntersect(p.data(), a, pierce));
   EXPECT_TRUE(meshTrianglesIntersect(p.data(), a, a));
+}
+
+TEST(SurfaceChecks, NormalAngleOfTwoSamples) {
+  PatchSample a{V::Zero(), V(1, 0, 0), V(0, 1, 0)}, b = a;
+  EXPECT_NEAR(normalAngleDeg(a, b), 0, 1e-12);
+  b.dv = V(0, std::cos(0.3), std::sin(0.3));  // the tangent plane turned 0.3 rad about du
+  EXPECT_NEAR(normalAngleDeg(a, b), 0.3 * 180 / M_PI, 1e-10);
+  b.du = V(3, 0, 0);  // the length of a derivative does not matter
+  EXPECT_NEAR(normalAngleDeg(a, b), 0.3 * 180 / M_PI, 1e-10);
 }
 
 TEST(SurfaceChecks, BoxVolumeAndTopology) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "human/basis.h"
 #include "human/body.h"
 #include "human/mesh.h"
 
@@ -75,6 +76,10 @@ SurfaceReport checkSurface(const Body& body, const Mesh& mesh,
 
 /// The crossing pairs of a mesh, i < j, in increasing order of i then j.
 std::vector<std::pair<int32_t, int32_t>> selfIntersectingPairs(const Mesh& mesh);
+
+/// The angle in degrees between the normals du x dv of two samples of a surface (for a seam:
+/// the same point evaluated on its two sides), from atan2 of their cross and dot products.
+double normalAngleDeg(const PatchSample& a, const PatchSample& b);
 
 /// The largest angle in degrees between the analytic normals of the two patches on either side
 /// of any patch boundary of the body's cardinal tubes, sampled `samples` times along each
