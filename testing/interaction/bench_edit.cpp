@@ -106,7 +106,8 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
 // The model side of the same drag: each motion event with the window's render switched off, so
 // what is timed is the Editor, SHAPE at the joints and bringing the scene's data up to date
 // (the tessellation, the grid curves, the VTK arrays), not llvmpipe.
-Stats modelSide(hw::ModellerWindow& w, const std::string& segment, int frames) {
+Stats modelSide(hw::ModellerWindow& w, const std::string& segment, int frames,
+                std::pair<double, double>* parts = nullptr) {
   hw::Modeller& m = w.modeller();
   human::testing::Places at(m);
   human::testing::EventScript e(w.parts().interactor);
@@ -116,13 +117,16 @@ Stats modelSide(hw::ModellerWindow& w, const std::string& segment, int frames) {
   e.timer();
   m.setRenderEnabled(false);
   const uint64_t revision = m.editor().revision();
-  std::vector<double> t;
+  std::vector<double> t, surface, grid;
   for (int k = 0; k < frames; ++k) {
     const int dx = (k / 20) % 2 ? -2 : 2;
     const auto t0 = Clock::now();
     e.move(e.x() + dx, e.y() + (k % 40 < 20 ? 1 : -1));
     t.push_back(seconds(t0));
+    surface.push_back(m.scene().lastSurfaceSeconds());
+    grid.push_back(m.scene().lastGridSeconds());
   }
+  if (parts) *parts = {stats(surface).median, stats(grid).median};
   if (m.editor().revision() - revision < static_cast<uint64_t>(frames)) {
     std::fprintf(stderr, "human_edit_bench: the drag of %s did not edit on every event\n",
                  segment.c_str());
@@ -182,10 +186,28 @@ int main(int argc, char** argv) {
     std::vector<double> floor;
     std::vector<double> dragged;
     if (modelOnly) {
-      const Stats model = modelSide(w, segment, frames);
+      std::pair<double, double> parts;
+      const Stats model = modelSide(w, segment, frames, &parts);
       std::printf("%-28s model side of a frame (no render) %6.3f ms %6.3f ms %6.3f ms\n", segment,
                   1e3 * model.median, 1e3 * model.p90, 1e3 * model.max);
+      std::printf("%-28s   of which surface %6.3f ms, grid %6.3f ms (medians)\n", "",
+                  1e3 * parts.first, 1e3 * parts.second);
       m.execute("mode.cancel", 0, 0);
+      // Its parts: the Editor with SHAPE alone, then the scene brought up to date.
+      std::vector<double> edit, scene;
+      const int index = m.editor().body().find(segment);
+      for (int k = 0; k < frames; ++k) {
+        const double step = (k / 20) % 2 ? -0.01 : 0.01;
+        const auto t0 = Clock::now();
+        m.editor().rotateJoint(index, Eigen::Vector3d(step, step / 2, 0));
+        const auto t1 = Clock::now();
+        m.scene().update(m.editor().body(), m.editor().takeChange());
+        edit.push_back(std::chrono::duration<double>(t1 - t0).count());
+        scene.push_back(seconds(t1));
+      }
+      const Stats e = stats(edit), sc = stats(scene);
+      std::printf("%-28s   Editor and SHAPE %6.3f ms, scene update %6.3f ms (medians)\n", "",
+                  1e3 * e.median, 1e3 * sc.median);
       continue;
     }
     Stats still;

@@ -294,32 +294,41 @@ void ModellerScene::updateGrid() {
 void ModellerScene::recolour() { recolour(0, static_cast<int>(grid_.curves.size())); }
 
 void ModellerScene::recolour(int firstCurve, int endCurve) {
+  for (int v = 0; v < 4; ++v) {
+    // A view whose grid is hidden (GLOBAL while dragging) is coloured when it is shown again.
+    if (!gridActors_[v]->GetVisibility()) {
+      colourStale_[v] = true;
+      continue;
+    }
+    recolourView(v, firstCurve, endCurve);
+  }
+}
+
+void ModellerScene::recolourView(int v, int firstCurve, int endCurve) {
   if (firstCurve >= endCurve || curveFirstCell_.empty()) return;
   const human::Body& body = *body_;
-  vtkPoints* pts = gridData_->GetPoints();
   // Every line cell is two points first + k, first + k + 1 (mod the curve) of its curve.
-  const float* p = static_cast<const float*>(pts->GetVoidPointer(0));
-  const vtkIdType cellBegin = curveFirstCell_[firstCurve], cellEnd = curveFirstCell_[endCurve];
-  for (int v = 0; v < 4; ++v) {
-    vtkCamera* camera = layout_.camera(static_cast<View>(v));
-    GridCamera eye;
-    camera->GetPosition(eye.eye.data());
-    camera->GetDirectionOfProjection(eye.direction.data());
-    eye.parallel = camera->GetParallelProjection();
-    unsigned char* out = gridColours_[v]->GetPointer(0);
-    for (vtkIdType c = cellBegin; c < cellEnd; ++c) {
-      const int curve = gridCellCurve_[c];
-      const human::GridCurves::Curve& cu = grid_.curves[curve];
-      const int k = static_cast<int>(c) - curveFirstCell_[curve];
+  const float* p = static_cast<const float*>(gridData_->GetPoints()->GetVoidPointer(0));
+  vtkCamera* camera = layout_.camera(static_cast<View>(v));
+  GridCamera eye;
+  camera->GetPosition(eye.eye.data());
+  camera->GetDirectionOfProjection(eye.direction.data());
+  eye.parallel = camera->GetParallelProjection();
+  unsigned char* out = gridColours_[v]->GetPointer(0);
+  for (int curve = firstCurve; curve < endCurve; ++curve) {
+    const human::GridCurves::Curve& cu = grid_.curves[curve];
+    const GridHalves halves(world_[cu.segment], body.segment(cu.segment).length, eye);
+    for (int c = curveFirstCell_[curve]; c < curveFirstCell_[curve + 1]; ++c) {
+      const int k = c - curveFirstCell_[curve];
       const float* fa = p + 3 * (cu.first + k);
       const float* fb = p + 3 * (cu.first + (k + 1) % cu.count);
       const Eigen::Vector3d mid =
           (Eigen::Vector3d(fa[0], fa[1], fa[2]) + Eigen::Vector3d(fb[0], fb[1], fb[2])) / 2;
-      const bool front = onFrontHalf(mid, world_[cu.segment], body.segment(cu.segment).length, eye);
-      std::copy(front ? kGridFront : kGridBack, (front ? kGridFront : kGridBack) + 3, out + 3 * c);
+      const unsigned char* colour = halves.front(mid) ? kGridFront : kGridBack;
+      std::copy(colour, colour + 3, out + 3 * c);
     }
-    gridColours_[v]->Modified();
   }
+  gridColours_[v]->Modified();
 }
 
 void ModellerScene::updateSkeletonAndPoints(bool rebuild) {
@@ -498,6 +507,10 @@ void ModellerScene::applyVisibility() {
     // While dragging, a view without its surface shows the grid, as the thesis did (6.1), and
     // a view with its surface shows the surface alone.
     gridActors_[v]->SetVisibility(dragging_ ? !surface : gridOn_);
+    if (gridActors_[v]->GetVisibility() && colourStale_[v]) {
+      colourStale_[v] = false;
+      recolourView(v, 0, static_cast<int>(grid_.curves.size()));
+    }
   }
   points_->SetVisibility(gridOn_ || dragging_);
 }

@@ -99,6 +99,7 @@ class ModellerScene {
   void updateGrid();        // the VTK lines and colours from the curves
   void updateGridPoints();  // the points of the chains updateGridCurves evaluated again
   void recolour(int firstCurve, int endCurve);
+  void recolourView(int view, int firstCurve, int endCurve);
   void updateSkeletonAndPoints(bool rebuild);
   void updateHighlight();
   void applyVisibility();
@@ -111,9 +112,10 @@ class ModellerScene {
   human::BodyChange fineMissed_, coarseMissed_;  // changes the tessellator not shown missed
   const human::Tessellator* active_ = nullptr;   // the one whose mesh the surface shows
   human::GridCurves grid_;
-  std::vector<int> gridCellCurve_;   // line cell -> curve index in grid_
-  std::vector<int> curveFirstCell_;  // curve index -> its first line cell (one more at the end)
-  std::vector<int> pointCell_;       // vertex cell -> (segment, ring, point) packed below
+  std::vector<int> gridCellCurve_;     // line cell -> curve index in grid_
+  std::array<bool, 4> colourStale_{};  // a hidden view's grid colours wait until it is shown
+  std::vector<int> curveFirstCell_;    // curve index -> its first line cell (one more at the end)
+  std::vector<int> pointCell_;         // vertex cell -> (segment, ring, point) packed below
   std::vector<std::tuple<int, int, int>> pointIds_;
   std::vector<char> shown_;
   std::set<std::tuple<int, int, int>> hidden_;  // (segment, ring, point) with -1 for "none"

@@ -25,4 +25,19 @@ struct GridCamera {
 bool onFrontHalf(const Eigen::Vector3d& point, const Eigen::Isometry3d& segmentWorld, double length,
                  const GridCamera& camera);
 
+/// onFrontHalf for many points of one segment seen by one camera: for a parallel camera the
+/// splitting plane is the same for every point and is worked out once.
+class GridHalves {
+ public:
+  GridHalves(const Eigen::Isometry3d& segmentWorld, double length, const GridCamera& camera);
+  /// The same answer as onFrontHalf(point, segmentWorld, length, camera).
+  bool front(const Eigen::Vector3d& point) const;
+
+ private:
+  Eigen::Isometry3d world_;
+  double length_;
+  GridCamera camera_;
+  Eigen::Vector3d origin_, normal_;  // parallel cameras: front when (p - origin_) . normal_ > 0
+};
+
 }  // namespace human::widgets
