@@ -34,14 +34,28 @@ human::Body defaultFigure() {
   return body;
 }
 
+std::string copyOfDefaultFigure(const std::string& dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(HUMAN_DATA_DIR)) {
+    if (entry.path().extension() == ".json") {
+      fs::copy_file(entry.path(), fs::path(dir) / entry.path().filename(),
+                    fs::copy_options::overwrite_existing);
+    }
+  }
+  return dir + "/default.json";
+}
+
 std::unique_ptr<hw::ModellerWindow> openModeller(const human::Body& body, int width, int height,
                                                  const std::string& slotDirectory) {
   ensureXServer();
   hw::ModellerOptions options;
   options.slotDirectory = slotDirectory;
-  return std::make_unique<hw::ModellerWindow>(human::Document(body, "", "", defaultJointShapes()),
-                                              options, hw::KeyBindings::defaults(), width, height,
-                                              true);
+  // No file to save the model to; its standard shapes are saved into a copy, never into data/.
+  const std::string source = copyOfDefaultFigure(slotDirectory + "/model");
+  return std::make_unique<hw::ModellerWindow>(
+      human::Document(body, "", source, defaultJointShapes()), options, hw::KeyBindings::defaults(),
+      width, height, true);
 }
 
 void EventScript::send(unsigned long event, int keycode, const char* keysym) {

@@ -24,8 +24,13 @@ human::Body defaultFigure();
 /// The default figure's standard shapes.
 std::vector<human::JointShapes> defaultJointShapes();
 
+/// The default figure's files (the model and its standard-shape files) copied into `dir`;
+/// returns the model copy's path.
+std::string copyOfDefaultFigure(const std::string& dir);
 /// A modeller window on `body`, offscreen, with its slots in `slotDirectory`; MOVE JOINT shapes
-/// the joints with the default figure's standard shapes, as `human edit` does.
+/// the joints with the default figure's standard shapes, as `human edit` does. Its model has no
+/// file to save to; SHAPE I/O saves standards into a copy of the default figure's shape files
+/// in `slotDirectory`/model.
 std::unique_ptr<human::widgets::ModellerWindow> openModeller(const human::Body& body, int width,
                                                              int height,
                                                              const std::string& slotDirectory);

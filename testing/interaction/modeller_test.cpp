@@ -359,26 +359,43 @@ TEST_F(Replay, PostureIOShowsXOverAnEmptySlot) {
 }
 
 TEST_F(Replay, ShapeIOSavesTheKneesStandardShapeAndLoadsItBack) {
+  // The knee has standard shapes: SHAPE I/O's slot 2 is its third standard (key rx 80), saved
+  // into the model's right_knee.shapes.json (the harness's copy), not into a slot file.
+  const int thigh = seg("right_thigh"), shank = seg("right_shank");
+  const std::vector<double> state = human::shapeStateOf(body(), {thigh, shank});
   play("shape_io_save");
   ASSERT_EQ(m().mode(), Mode::ShapeIO);
-  EXPECT_EQ(m().selection().segment, seg("right_shank"));
-  const std::string path = human::slotPath(slots_, human::SlotKind::Shape, 2);
-  ASSERT_TRUE(std::filesystem::exists(path)) << m().message();
-  const human::ShapeSlot saved = human::parseShapeSlot(human::readSlotFile(path), path);
-  EXPECT_EQ(saved.child, "right_shank");
-  EXPECT_EQ(saved.parent, "right_thigh");
-  EXPECT_EQ(saved.rings.count("right_thigh"), 1u);
+  EXPECT_EQ(m().selection().segment, shank);
+  EXPECT_EQ(m().message(),
+            "saved right knee standard 3 of 5 (key rx 80) to right_knee.shapes.json");
+  EXPECT_NE(m().infoText().find("slot 2  right knee: standard 3 of 5, key rx 80  (readable)"),
+            std::string::npos)
+      << m().infoText();
+  EXPECT_FALSE(std::filesystem::exists(human::slotPath(slots_, human::SlotKind::Shape, 2)));
+  const human::JointShapes saved = human::loadJointShapes(slots_ + "/model/right_knee.shapes.json");
+  ASSERT_EQ(saved.standards.size(), 5u);
+  EXPECT_NEAR(saved.standards[2].key[0] / kDeg, 80, 1e-12) << "the standard keeps its key";
+  ASSERT_EQ(saved.standards[2].state.size(), state.size());
+  for (size_t i = 0; i < state.size(); ++i) {
+    EXPECT_NEAR(saved.standards[2].state[i], state[i], 1e-12) << "number " << i;
+  }
   EXPECT_TRUE(ht::matchesBaseline(*w_, "shape_io_save"));
   release();
 
-  const int thigh = seg("right_thigh");
   const human::Ring before = body().segment(thigh).rings[5];
   ASSERT_TRUE(m().editor().moveRing(thigh, 5, 0.02, 10 * kDeg, 1.2));
+  const human::Body moved = body();
   play("shape_io_load");
+  EXPECT_NEAR(body().segment(shank).pose.x() / kDeg, 80, 1e-12) << "posed at the standard's key";
   const human::Ring& r = body().segment(thigh).rings[5];
   EXPECT_NEAR(r.tz, before.tz, 1e-15);
   EXPECT_NEAR(r.tilt, before.tilt, 1e-15);
   EXPECT_NEAR(r.sy, before.sy, 1e-15);
+  m().editor().undo();
+  for (int i = 0; i < moved.size(); ++i) {
+    EXPECT_TRUE(human::Editor::sameSegment(body().segment(i), moved.segment(i)))
+        << "a load is one undo step: " << moved.segment(i).name;
+  }
 }
 
 // --- HELP, rings, curves, keys, mirror ---------------------------------------------------------

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "human/io.h"
 
@@ -118,4 +119,214 @@ TEST(Document, AShapeSlotPutsTheJointsRingsBack) {
   for (size_t r = 0; r < before.rings.size(); ++r) {
     EXPECT_NEAR(doc.body().segment(shank).rings[r].sx, before.rings[r].sx, 1e-9) << "ring " << r;
   }
+}
+
+// --- SHAPE I/O at a joint with standard shapes: the slots are the joint's standards ----------
+
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+// The default figure's files copied into a scratch folder, opened as `human edit` opens them.
+struct Copied {
+  std::string dir, model, knee;
+  human::Document doc;
+};
+
+Copied openCopy(const std::string& name) {
+  const std::string dir = scratch(name);
+  for (const char* f : {"default.json", "right_knee.shapes.json", "right_elbow.shapes.json"}) {
+    std::filesystem::copy_file(std::string(HUMAN_DATA_DIR) + "/" + f, dir + "/" + f);
+  }
+  const std::string model = dir + "/default.json";
+  human::Body body = human::loadBody(model);
+  std::vector<human::JointShapes> shapes = human::loadBodyJointShapes(body, model);
+  human::applyJointShapes(body, shapes);
+  return {dir, model, dir + "/right_knee.shapes.json",
+          human::Document(body, "", model, std::move(shapes))};
+}
+
+int jointOf(const human::Document& doc, const std::string& child) {
+  for (size_t j = 0; j < doc.jointShapes().size(); ++j) {
+    if (doc.jointShapes()[j].child == child) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+void expectNear(const std::vector<double>& a, const std::vector<double>& b, double tol) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], tol) << "number " << i;
+}
+
+void expectSameBody(const human::Body& a, const human::Body& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (int i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(human::Editor::sameSegment(a.segment(i), b.segment(i))) << a.segment(i).name;
+  }
+  EXPECT_TRUE(a.root.matrix() == b.root.matrix());
+}
+
+}  // namespace
+
+TEST(Document, TheSlotsOfAShapedJointAreItsStandards) {
+  Copied c = openCopy("standard_slots");
+  const human::Body& body = c.doc.body();
+  const int shank = body.find("right_shank"), thigh = body.find("right_thigh");
+  EXPECT_EQ(c.doc.standardsJoint(shank), jointOf(c.doc, "right_shank"));
+  EXPECT_EQ(c.doc.standardsJoint(thigh), jointOf(c.doc, "right_shank")) << "the knee's parent";
+  EXPECT_EQ(c.doc.standardsJoint(body.find("right_hand")), -1);
+  EXPECT_EQ(c.doc.jointShapesFile(c.doc.standardsJoint(shank)), c.knee);
+  EXPECT_EQ(c.doc.readableSlots(c.dir, human::SlotKind::Shape, 7, shank),
+            (std::vector<bool>{true, true, true, true, true, false, false}));
+  EXPECT_EQ(c.doc.slotLabel(c.dir, human::SlotKind::Shape, 2, shank),
+            "right knee: standard 3 of 5, key rx 80");
+  EXPECT_EQ(c.doc.slotLabel(c.dir, human::SlotKind::Shape, 3, body.find("left_shank")),
+            "left knee: standard 4 of 5, key rx 120");
+  EXPECT_EQ(c.doc.slotLabel(c.dir, human::SlotKind::Shape, 5, shank),
+            "right knee: free: a save replaces standard 1 (same key rx 0)");
+  c.doc.editor().setPose(shank, Eigen::Vector3d(90 * kDeg, 0, 0));
+  EXPECT_EQ(c.doc.slotLabel(c.dir, human::SlotKind::Shape, 5, shank),
+            "right knee: free: a save adds a standard at rx 90");
+  EXPECT_EQ(c.doc.slotLabel(c.dir, human::SlotKind::Shape, 2, body.find("right_hand")),
+            "shape-2.json");
+}
+
+TEST(Document, SavingIntoAStandardChangesThatStandardAndItsFile) {
+  Copied c = openCopy("save_standard");
+  const int shank = c.doc.body().find("right_shank");
+  const int thigh = c.doc.body().find("right_thigh");
+  const int j = c.doc.standardsJoint(shank);
+  const std::vector<human::StandardShape> before = c.doc.jointShapes()[j].standards;
+  c.doc.editor().rotateJoint(shank, Eigen::Vector3d(30 * kDeg, 0, 0));
+  ASSERT_TRUE(c.doc.editor().changeRing(thigh, 4, 1.1, 5 * kDeg, 0.9));
+  const std::vector<double> state = human::shapeStateOf(c.doc.body(), {thigh, shank});
+  const human::SlotResult saved = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 2, shank);
+  ASSERT_TRUE(saved.ok) << saved.message;
+  EXPECT_EQ(saved.message,
+            "saved right knee standard 3 of 5 (key rx 80) to right_knee.shapes.json");
+  EXPECT_FALSE(std::filesystem::exists(human::slotPath(c.dir, human::SlotKind::Shape, 2)));
+
+  const std::vector<human::StandardShape>& now = c.doc.jointShapes()[j].standards;
+  ASSERT_EQ(now.size(), before.size());
+  for (size_t k = 0; k < now.size(); ++k) {
+    EXPECT_EQ(now[k].key, before[k].key) << "standard " << k << " keeps its key";
+    if (k == 2) {
+      EXPECT_EQ(now[k].state, state);
+    } else {
+      EXPECT_EQ(now[k].state, before[k].state) << "standard " << k << " is untouched";
+    }
+  }
+  const human::JointShapes reread = human::loadJointShapes(c.knee);
+  EXPECT_EQ(reread.child, "right_shank");
+  ASSERT_EQ(reread.standards.size(), now.size());
+  for (size_t k = 0; k < now.size(); ++k) {
+    EXPECT_EQ(reread.standards[k].key, now[k].key);
+    expectNear(reread.standards[k].state, now[k].state, 1e-12);
+  }
+  const int left = jointOf(c.doc, "left_shank");
+  EXPECT_EQ(c.doc.jointShapes()[left].standards[2].state, state) << "the left knee shares them";
+  EXPECT_EQ(human::loadBodyJointShapes(human::loadBody(c.model), c.model).size(), 4u)
+      << "the model still loads with the new standards";
+}
+
+TEST(Document, SavingIntoTheFirstFreeSlotAddsAStandardAtTheJointsOrientation) {
+  Copied c = openCopy("add_standard");
+  const int shank = c.doc.body().find("left_shank");
+  const int thigh = c.doc.body().find("left_thigh");
+  const int j = c.doc.standardsJoint(shank);
+  c.doc.editor().setPose(shank, Eigen::Vector3d(100 * kDeg, 0, 0));
+  ASSERT_TRUE(c.doc.editor().changeSegment(shank, 1, 1.15, 1));
+  const std::vector<double> left = human::shapeStateOf(c.doc.body(), {thigh, shank});
+  const human::SlotResult refused = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 7, shank);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_EQ(refused.message, "not saved: left knee has 5 standards; slot 5 adds one");
+  const human::SlotResult added = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 5, shank);
+  ASSERT_TRUE(added.ok) << added.message;
+  EXPECT_EQ(added.message,
+            "added left knee standard 6 of 6 (key rx 100) to right_knee.shapes.json");
+  const human::StandardShape& s = c.doc.jointShapes()[j].standards.back();
+  EXPECT_EQ(s.key, c.doc.jointShapes()[j].orientationOf(c.doc.body()));
+  EXPECT_EQ(human::loadJointShapes(c.knee).standards.size(), 6u);
+  EXPECT_EQ(human::loadJointShapes(c.knee).child, "right_shank") << "the file keeps its joint";
+
+  // The file holds the right knee's standards: the right knee at 100 degrees is the mirror
+  // image of the left one just saved.
+  const int rshank = c.doc.body().find("right_shank"), rthigh = c.doc.body().find("right_thigh");
+  human::Body mirrored = c.doc.body();
+  human::setShapeState(mirrored, {thigh, shank}, left, true);
+  c.doc.editor().setPose(rshank, Eigen::Vector3d(100 * kDeg, 0, 0));
+  expectNear(human::shapeStateOf(c.doc.body(), {rthigh, rshank}),
+             human::shapeStateOf(mirrored, {thigh, shank}), 1e-12);
+}
+
+TEST(Document, LoadingAStandardPosesTheJointAndUndoGivesTheBodyBack) {
+  Copied c = openCopy("load_standard");
+  const int shank = c.doc.body().find("right_shank");
+  const int thigh = c.doc.body().find("right_thigh");
+  const human::JointShapes& js = c.doc.jointShapes()[c.doc.standardsJoint(shank)];
+  ASSERT_TRUE(c.doc.editor().moveRing(thigh, 3, 0.01, 4 * kDeg, 1.1));
+  const human::Body before = c.doc.body();
+  const int steps = c.doc.editor().undoSteps();
+  const human::SlotResult loaded = c.doc.loadSlot(c.dir, human::SlotKind::Shape, 3, thigh);
+  ASSERT_TRUE(loaded.ok) << loaded.message;
+  EXPECT_EQ(loaded.message, "loaded right knee standard 4 (key rx 120)");
+  EXPECT_EQ(c.doc.body().segment(shank).pose.x(), js.standards[3].key[0]);
+  EXPECT_EQ(human::shapeStateOf(c.doc.body(), {thigh, shank}), js.standards[3].state);
+  EXPECT_EQ(c.doc.editor().undoSteps(), steps + 1) << "one undo step";
+  ASSERT_TRUE(c.doc.editor().undo());
+  expectSameBody(c.doc.body(), before);
+}
+
+TEST(Document, WithoutAModelFileStandardsAreNotSaved) {
+  const human::Body body = human::loadBody(kDefault);
+  human::Document doc(body, "", "", human::loadBodyJointShapes(body, kDefault));
+  const std::string dir = scratch("no_model_file");
+  const human::SlotResult r =
+      doc.saveSlot(dir, human::SlotKind::Shape, 1, body.find("right_shank"));
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.message,
+            "not saved: the model has no file, so right_shank's standard-shape file is "
+            "not known");
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(Document, AJointWithoutStandardsKeepsTheNumberedShapeFiles) {
+  Copied c = openCopy("plain_joint");
+  const int hand = c.doc.body().find("right_hand");
+  const human::Segment before = c.doc.body().segment(hand);
+  const human::SlotResult saved = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 1, hand);
+  ASSERT_TRUE(saved.ok) << saved.message;
+  EXPECT_EQ(saved.message, "saved shape-1.json");
+  const std::string path = human::slotPath(c.dir, human::SlotKind::Shape, 1);
+  EXPECT_EQ(human::parseShapeSlot(human::readSlotFile(path), path).child, "right_hand");
+  c.doc.editor().changeSegment(hand, 1, 1.3, 1);
+  EXPECT_EQ(c.doc.loadSlot(c.dir, human::SlotKind::Shape, 1, hand).message, "loaded shape-1.json");
+  EXPECT_TRUE(human::Editor::sameSegment(c.doc.body().segment(hand), before));
+}
+
+TEST(Document, AnOldPostureSlotSaysSoOnceAndAPostureWithoutRootKeepsThePlacement) {
+  const std::string dir = scratch("old_posture");
+  human::Document doc = openDefault("");
+  const int forearm = doc.body().find("right_forearm");
+  const std::string old = human::slotPath(dir, human::SlotKind::Posture, 4);
+  std::ofstream(old) << "{\"format\": \"human-posture-slot\", \"version\": 1,\n"
+                        " \"root\": {\"position\": [0, 0, 1], \"rotation_matrix\": "
+                        "[1, 0, 0, 0, 1, 0, 0, 0, 1]},\n"
+                        " \"pose_deg\": {\"right_forearm\": [-30, 0, 0]}}\n";
+  const human::SlotResult first = doc.loadSlot(dir, human::SlotKind::Posture, 4);
+  ASSERT_TRUE(first.ok) << first.message;
+  EXPECT_NE(first.message.find("an old posture slot file"), std::string::npos) << first.message;
+  EXPECT_NEAR(doc.body().segment(forearm).pose.x(), -30 * kDeg, 1e-12);
+  EXPECT_EQ(doc.loadSlot(dir, human::SlotKind::Posture, 4).message, "loaded posture-4.json")
+      << "said once";
+
+  Eigen::Isometry3d root = doc.body().root;
+  root.pretranslate(Eigen::Vector3d(0.3, -0.2, 0));
+  doc.editor().setRoot(root);
+  std::ofstream(human::slotPath(dir, human::SlotKind::Posture, 5))
+      << "{\"format\": \"human-posture\", \"version\": 1,\n"
+         " \"joints\": {\"right_forearm\": [-50, 0, 0]}}\n";
+  ASSERT_TRUE(doc.loadSlot(dir, human::SlotKind::Posture, 5).ok);
+  EXPECT_NEAR(doc.body().segment(forearm).pose.x(), -50 * kDeg, 1e-12);
+  EXPECT_TRUE(doc.body().root.matrix() == root.matrix()) << "no root: the figure stays put";
 }

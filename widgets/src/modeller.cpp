@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "human/widgets/commands.h"
 #include "human/widgets/status_text.h"
@@ -426,9 +425,7 @@ void Modeller::updateStatus() {
   in.message = message_;
   in.slot = slot_;
   in.slotReadable = slot_ < static_cast<int>(slotReadable_.size()) && slotReadable_[slot_];
-  in.slotFile = std::filesystem::path(human::slotPath(options_.slotDirectory, slotKind(), slot_))
-                    .filename()
-                    .string();
+  in.slotFile = slotLabel();
   vtkCamera* cam = layout_->camera(activeView_);
   in.viewLabel = viewLabel(activeView_);
   in.parallel = cam->GetParallelProjection();

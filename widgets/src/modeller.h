@@ -137,6 +137,8 @@ class Modeller {
   void stopDwell();
   void warpPointerToSelection();
   void refreshSlots();
+  // What the current slot is, for the information strip.
+  std::string slotLabel() const;
   human::SlotKind slotKind() const;
   // True when a ring or a control point is picked; else says what `action` needs.
   bool ringPicked(const char* action);

@@ -109,7 +109,11 @@ human::SlotKind Modeller::slotKind() const {
 
 void Modeller::refreshSlots() {
   slotReadable_ =
-      human::Document::readableSlots(options_.slotDirectory, slotKind(), SlotBar::kSlots);
+      doc_.readableSlots(options_.slotDirectory, slotKind(), SlotBar::kSlots, selection_.segment);
+}
+
+std::string Modeller::slotLabel() const {
+  return doc_.slotLabel(options_.slotDirectory, slotKind(), slot_, selection_.segment);
 }
 
 void Modeller::openSlots(int x) {
@@ -121,11 +125,12 @@ void Modeller::chooseSlotAtPointer() { slot_ = SlotBar::slotAt(lastX_, window_->
 
 void Modeller::loadSlot() {
   const human::SlotKind kind = slotKind();
-  if (!human::slotReadable(human::slotPath(options_.slotDirectory, kind, slot_))) {
-    message_ = doc_.loadSlot(options_.slotDirectory, kind, slot_).message;
+  const int segment = selection_.segment;
+  if (slot_ >= static_cast<int>(slotReadable_.size()) || !slotReadable_[slot_]) {
+    message_ = doc_.loadSlot(options_.slotDirectory, kind, slot_, segment).message;
     return;
   }
-  busy([&] { message_ = doc_.loadSlot(options_.slotDirectory, kind, slot_).message; });
+  busy([&] { message_ = doc_.loadSlot(options_.slotDirectory, kind, slot_, segment).message; });
 }
 
 void Modeller::saveSlot() {

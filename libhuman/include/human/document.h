@@ -44,19 +44,45 @@ class Document {
   /// copy still finds them; path() and the unsaved-changes flag stay as they were.
   void saveCopy(const std::string& path) const;
 
-  // --- POSTURE I/O and SHAPE I/O (thesis 3.4.4, 5.2): numbered files in a folder ------------
+  // --- POSTURE I/O and SHAPE I/O (thesis 3.4.4, 5.2): numbered slots ----------------------
+  // POSTURE I/O's slots are files in a folder. SHAPE I/O's slots, when the picked segment is
+  // at a joint with standard shapes, are that joint's standards (slot k is standard k, saved
+  // into the joint's standard-shape file); at any other joint they are files in the folder.
   /// For each of `count` slots of a kind, whether its file can be read.
   static std::vector<bool> readableSlots(const std::string& dir, SlotKind kind, int count);
-  /// Loads slot k: a posture for the whole figure, or a shape into the segments it names.
-  SlotResult loadSlot(const std::string& dir, SlotKind kind, int k);
+  /// For each of `count` slots, whether it can be loaded with `segment` picked.
+  std::vector<bool> readableSlots(const std::string& dir, SlotKind kind, int count,
+                                  int segment) const;
+  /// What slot k is, for the status strip: its file name ("shape-3.json"), or at a joint with
+  /// standards "right knee: standard 3 of 5, key rx 80".
+  std::string slotLabel(const std::string& dir, SlotKind kind, int k, int segment) const;
+  /// Loads slot k: a posture for the whole figure, or a shape into the segments it names; at a
+  /// joint with standards, poses the joint at standard k's key and gives its two segments the
+  /// standard's rings. One undo step.
+  SlotResult loadSlot(const std::string& dir, SlotKind kind, int k, int segment = -1);
   /// Saves slot k atomically: the posture, or the shape at the joint of `segment` (its child).
-  SlotResult saveSlot(const std::string& dir, SlotKind kind, int k, int segment) const;
+  /// At a joint with standards: standard k takes the joint's current rings (its key stays),
+  /// or, in the first free slot, a standard is added at the joint's current orientation; the
+  /// joint's standard-shape file is saved and SHAPE uses the new standards at once.
+  SlotResult saveSlot(const std::string& dir, SlotKind kind, int k, int segment);
+
+  /// The joint (an index into jointShapes()) whose standards SHAPE I/O's slots are with
+  /// `segment` picked: the joint it is the child of, else one it is the parent of; -1 if none.
+  int standardsJoint(int segment) const;
+  /// The standard-shape file of joint j, resolved against sourcePath() ("" when not known).
+  const std::string& jointShapesFile(int j) const { return files_.at(j); }
 
  private:
   Editor editor_;
   std::string path_, source_;
   std::vector<JointShapes> shapes_;
+  std::vector<std::string> files_;  // each joint's standard-shape file, "" when not known
   uint64_t savedRevision_ = 0;
+  bool toldOldSlot_ = false;  // an old slot file's notice is shown once
+
+  SlotResult loadStandard(int j, int k);
+  SlotResult saveStandard(int j, int k);
+  std::string jointLabel(int j) const;
 };
 
 }  // namespace human

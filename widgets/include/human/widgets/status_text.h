@@ -20,7 +20,8 @@ struct StatusInputs {
   bool menuOpen = false;
   bool mirrorPosture = false;
   std::string message;  ///< the last command's outcome, "" for none
-  // The I/O modes: the current slot, its file name and whether it can be read.
+  // The I/O modes: the current slot, its file name (at a joint with standard shapes, which
+  // standard it is) and whether it can be loaded.
   int slot = 0;
   std::string slotFile;
   bool slotReadable = false;
