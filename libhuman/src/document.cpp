@@ -207,7 +207,6 @@ SlotResult Document::saveSlot(const std::string& dir, SlotKind kind, int k, int 
 SlotResult Document::loadStandard(int j, int k) {
   const JointShapes& js = shapes_[j];
   const StandardShape& st = js.standards[k];
-  const std::string what = jointLabel(j) + " standard " + std::to_string(k + 1);
   try {
     const std::vector<int> segs = js.segmentsIn(body());  // parent, child
     Body shaped = body();
@@ -231,7 +230,7 @@ SlotResult Document::loadStandard(int j, int k) {
           break;
       }
     }
-    editor_.begin("load " + what);
+    editor_.begin("load " + jointLabel(j) + " standard " + std::to_string(k + 1));
     bool clamped = editor_.setPose(segs[0], parent).clamped();
     clamped = editor_.setPose(segs[1], child).clamped() || clamped;
     // SHAPE has just reshaped the joint at the key; the standard's own rings make it exact.
@@ -242,8 +241,8 @@ SlotResult Document::loadStandard(int j, int k) {
       return {false, "not loaded: " + why};
     }
     editor_.end();
-    return {true, "loaded " + what + " (key " + keyText(js, st.key) + ")" +
-                      (clamped ? ", clamped to the joint limits" : "")};
+    return {true, "loaded standard " + std::to_string(k + 1) + ", posed at " + keyText(js, st.key) +
+                      (clamped ? " (clamped to the joint limits)" : "")};
   } catch (const ModelError& e) {
     return {false, std::string("not loaded: ") + e.what()};
   }
@@ -291,10 +290,13 @@ SlotResult Document::saveStandard(int j, int k) {
       shapes_[i].prepare();
     }
     editor_.setShapeHook(jointShapesHook(shapes_));
-    const int total = static_cast<int>(next.standards.size());
-    return {true, std::string(at < n ? "saved " : "added ") + joint + " standard " +
-                      std::to_string(at + 1) + " of " + std::to_string(total) + " (key " +
-                      keyText(next, next.standards[at].key) + ") to " + fileName(file)};
+    // The slot's label already names the standard; the message says what happened to it.
+    const std::string into = " " + fileName(file);
+    if (k < n) return {true, "saved into" + into};
+    if (at < n) {
+      return {true, "same key as standard " + std::to_string(at + 1) + ": replaced it in" + into};
+    }
+    return {true, "added to" + into};
   } catch (const std::exception& e) {
     return {false, std::string("not saved: ") + e.what()};
   }

@@ -366,9 +366,8 @@ TEST_F(Replay, ShapeIOSavesTheKneesStandardShapeAndLoadsItBack) {
   play("shape_io_save");
   ASSERT_EQ(m().mode(), Mode::ShapeIO);
   EXPECT_EQ(m().selection().segment, shank);
-  EXPECT_EQ(m().message(),
-            "saved right knee standard 3 of 5 (key rx 80) to right_knee.shapes.json");
-  EXPECT_NE(m().infoText().find("slot 2  right knee: standard 3 of 5, key rx 80  (readable)"),
+  EXPECT_EQ(m().message(), "saved into right_knee.shapes.json");
+  EXPECT_NE(m().infoText().find("slot 2  right knee: standard 3 of 5, key rx 80   -- saved"),
             std::string::npos)
       << m().infoText();
   EXPECT_FALSE(std::filesystem::exists(human::slotPath(slots_, human::SlotKind::Shape, 2)));

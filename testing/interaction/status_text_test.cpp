@@ -65,6 +65,10 @@ TEST(StatusText, TheIOModesShowTheSlotAndTheViewingModesTheCamera) {
   in.slotFile = "posture-3.json";
   in.slotReadable = true;
   EXPECT_EQ(hw::statusText(in), "POSTURE I/O   slot 3  posture-3.json  (readable)");
+  in.mode = Mode::ShapeIO;
+  in.slotFile = "right knee: standard 4 of 5, key rx 120";
+  EXPECT_EQ(hw::statusText(in), "SHAPE I/O   slot 3  right knee: standard 4 of 5, key rx 120")
+      << "a standard is described in full, without (readable)";
   in.mode = Mode::ChangeView;
   in.viewLabel = "FRONT";
   in.viewHeight = 2;

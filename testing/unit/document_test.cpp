@@ -202,8 +202,7 @@ TEST(Document, SavingIntoAStandardChangesThatStandardAndItsFile) {
   const std::vector<double> state = human::shapeStateOf(c.doc.body(), {thigh, shank});
   const human::SlotResult saved = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 2, shank);
   ASSERT_TRUE(saved.ok) << saved.message;
-  EXPECT_EQ(saved.message,
-            "saved right knee standard 3 of 5 (key rx 80) to right_knee.shapes.json");
+  EXPECT_EQ(saved.message, "saved into right_knee.shapes.json");
   EXPECT_FALSE(std::filesystem::exists(human::slotPath(c.dir, human::SlotKind::Shape, 2)));
 
   const std::vector<human::StandardShape>& now = c.doc.jointShapes()[j].standards;
@@ -242,8 +241,9 @@ TEST(Document, SavingIntoTheFirstFreeSlotAddsAStandardAtTheJointsOrientation) {
   EXPECT_EQ(refused.message, "not saved: left knee has 5 standards; slot 5 adds one");
   const human::SlotResult added = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 5, shank);
   ASSERT_TRUE(added.ok) << added.message;
-  EXPECT_EQ(added.message,
-            "added left knee standard 6 of 6 (key rx 100) to right_knee.shapes.json");
+  EXPECT_EQ(added.message, "added to right_knee.shapes.json");
+  EXPECT_EQ(c.doc.slotLabel(c.dir, human::SlotKind::Shape, 5, shank),
+            "left knee: standard 6 of 6, key rx 100");
   const human::StandardShape& s = c.doc.jointShapes()[j].standards.back();
   EXPECT_EQ(s.key, c.doc.jointShapes()[j].orientationOf(c.doc.body()));
   EXPECT_EQ(human::loadJointShapes(c.knee).standards.size(), 6u);
@@ -259,6 +259,19 @@ TEST(Document, SavingIntoTheFirstFreeSlotAddsAStandardAtTheJointsOrientation) {
              human::shapeStateOf(mirrored, {thigh, shank}), 1e-12);
 }
 
+TEST(Document, AFreeSlotAtAStandardsKeyReplacesThatStandard) {
+  Copied c = openCopy("same_key");
+  const int shank = c.doc.body().find("right_shank");
+  const int j = c.doc.standardsJoint(shank);
+  ASSERT_TRUE(c.doc.editor().changeSegment(shank, 1, 0.9, 1));
+  const human::SlotResult r = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 5, shank);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.message, "same key as standard 1: replaced it in right_knee.shapes.json");
+  EXPECT_EQ(c.doc.jointShapes()[j].standards.size(), 5u);
+  EXPECT_EQ(c.doc.jointShapes()[j].standards[0].state,
+            human::shapeStateOf(c.doc.body(), c.doc.jointShapes()[j].segmentsIn(c.doc.body())));
+}
+
 TEST(Document, LoadingAStandardPosesTheJointAndUndoGivesTheBodyBack) {
   Copied c = openCopy("load_standard");
   const int shank = c.doc.body().find("right_shank");
@@ -269,7 +282,7 @@ TEST(Document, LoadingAStandardPosesTheJointAndUndoGivesTheBodyBack) {
   const int steps = c.doc.editor().undoSteps();
   const human::SlotResult loaded = c.doc.loadSlot(c.dir, human::SlotKind::Shape, 3, thigh);
   ASSERT_TRUE(loaded.ok) << loaded.message;
-  EXPECT_EQ(loaded.message, "loaded right knee standard 4 (key rx 120)");
+  EXPECT_EQ(loaded.message, "loaded standard 4, posed at rx 120");
   EXPECT_EQ(c.doc.body().segment(shank).pose.x(), js.standards[3].key[0]);
   EXPECT_EQ(human::shapeStateOf(c.doc.body(), {thigh, shank}), js.standards[3].state);
   EXPECT_EQ(c.doc.editor().undoSteps(), steps + 1) << "one undo step";

@@ -29,8 +29,15 @@ std::string describe(const human::Body& body, const Selection& s) {
 }
 
 std::string slotStatus(const StatusInputs& in) {
+  // A joint's standard is described in full ("right knee: standard 3 of 5, key rx 80"); only a
+  // slot file's name needs to say whether it can be read.
+  const std::string ext = ".json";
+  const bool file = in.slotFile.size() >= ext.size() &&
+                    in.slotFile.compare(in.slotFile.size() - ext.size(), ext.size(), ext) == 0;
   return "   slot " + std::to_string(in.slot) + "  " + in.slotFile +
-         (in.slotReadable ? "  (readable)" : "  (empty)");
+         (!file             ? ""
+          : in.slotReadable ? "  (readable)"
+                            : "  (empty)");
 }
 
 std::string cameraStatus(const StatusInputs& in) {
