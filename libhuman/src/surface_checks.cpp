@@ -4,14 +4,14 @@
 #include <cmath>
 #include <numeric>
 
-#include "format_util.h"
 #include "human/basis.h"
 #include "human/compare.h"
+#include "human/format.h"
+#include "human/json.h"
 #include "human/mesh_export.h"
 #include "human/tessellate.h"
 #include "human/triangle_intersection.h"
 #include "human/triangle_tree.h"
-#include "json.h"
 
 namespace human {
 
