@@ -4,19 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 
 #include "human/editor.h"
 #include "human/io.h"
 #include "human/log.h"
-#include "human/mesh.h"
 #include "human/model_load.h"
 #include "human/shapes.h"
-#include "human/subdivision.h"
-#include "human/tessellate.h"
 #include "human/widgets/commands.h"
 #include "human/widgets/modeller_window.h"
 #include "human/widgets/private_x_server.h"
@@ -31,25 +25,6 @@ std::string grouped(long long v) {
   }
   return v < 0 ? "-" + out : out;
 }
-
-namespace {
-
-struct Counts {
-  int segments = 0, chains = 0, rings = 0, points = 0;
-};
-
-Counts count(const human::Body& body) {
-  Counts c;
-  c.segments = body.size();
-  c.chains = static_cast<int>(body.chains().size());
-  for (const human::Segment& s : body.segments()) {
-    c.rings += static_cast<int>(s.rings.size());
-    for (const human::Ring& r : s.rings) c.points += static_cast<int>(r.points.size());
-  }
-  return c;
-}
-
-}  // namespace
 
 namespace {
 
@@ -78,67 +53,6 @@ human::LoadedModel load(const std::string& path, const std::vector<PoseOverride>
 
 human::Body loadModel(const std::string& path, const std::vector<PoseOverride>& poses) {
   return load(path, poses).body;
-}
-
-int runInfo(const InfoArgs& args) {
-  const human::Body body = load(args.model).body;
-  human::Surfacer surfacer(args.smoothing, args.samples);
-  const human::Mesh& mesh = surfacer.build(body);
-  const human::MeshMeasures m = human::measure(mesh);
-  const Counts c = count(body);
-  const int patches = surfacer.patches();
-
-  if (args.json) {
-    nlohmann::ordered_json j;
-    j["file"] = args.model;
-    j["name"] = body.name;
-    j["segments"] = c.segments;
-    j["chains"] = c.chains;
-    j["rings"] = c.rings;
-    j["points"] = c.points;
-    j["patches"] = patches;
-    j["samples"] = args.samples;
-    j["smoothing"] = human::smoothingName(args.smoothing);
-    j["vertices"] = mesh.positions.size();
-    j["triangles"] = mesh.triangles.size();
-    j["bounds"] = {{"min", {m.boundsMin.x(), m.boundsMin.y(), m.boundsMin.z()}},
-                   {"max", {m.boundsMax.x(), m.boundsMax.y(), m.boundsMax.z()}}};
-    j["area"] = m.area;
-    j["volume"] = m.volume;
-    j["boundaryEdges"] = m.boundaryEdges;
-    j["nonManifoldEdges"] = m.nonManifoldEdges;
-    std::cout << j.dump(2) << "\n";
-    return kOk;
-  }
-
-  const Eigen::Vector3d size = m.boundsMax - m.boundsMin;
-  auto row = [](const char* label, const std::string& value) {
-    std::printf("%-16s %s\n", label, value.c_str());
-  };
-  auto fmt = [](const char* f, auto... v) {
-    char buffer[160];
-    std::snprintf(buffer, sizeof buffer, f, v...);
-    return std::string(buffer);
-  };
-  row("model", (body.name.empty() ? "(unnamed)" : body.name) + "  (" + args.model + ")");
-  row("segments", grouped(c.segments));
-  row("chains", grouped(c.chains));
-  row("rings", grouped(c.rings));
-  row("control points", grouped(c.points));
-  row("patches", grouped(patches));
-  row("smoothing", human::smoothingName(args.smoothing));
-  row("vertices", grouped(static_cast<long long>(mesh.positions.size())) +
-                      fmt("  (%d x %d samples a patch)", args.samples, args.samples));
-  row("triangles", grouped(static_cast<long long>(mesh.triangles.size())));
-  row("bounds x", fmt("%+.4f .. %+.4f m", m.boundsMin.x(), m.boundsMax.x()));
-  row("bounds y", fmt("%+.4f .. %+.4f m", m.boundsMin.y(), m.boundsMax.y()));
-  row("bounds z", fmt("%+.4f .. %+.4f m", m.boundsMin.z(), m.boundsMax.z()));
-  row("size", fmt("%.4f x %.4f x %.4f m", size.x(), size.y(), size.z()));
-  row("surface area", fmt("%.4f m^2", m.area));
-  row("volume", fmt("%.5f m^3  (sum over the closed chains)", m.volume));
-  row("boundary edges", grouped(m.boundaryEdges));
-  row("non-manifold", grouped(m.nonManifoldEdges));
-  return kOk;
 }
 
 namespace {

@@ -51,11 +51,14 @@ struct RenderArgs {
 int runRender(const RenderArgs& args);
 
 struct InfoArgs {
-  std::string model;
+  PostureArgs postures;  ///< the model; --posture, or --bvh with --frames, --bvh-map, --fit
   human::Smoothing smoothing = human::Smoothing::Cardinal;
   int samples = 9;
   bool json = false;
+  bool quiet = false;
 };
+/// human info: counts, bounds, area and the surface checks (human/surface_checks.h) of the
+/// model in its own posture, a posture file's, or each frame of a BVH range.
 int runInfo(const InfoArgs& args);
 
 /// A posture angle set on the command line: a segment's rx, ry, rz in degrees.

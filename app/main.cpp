@@ -166,15 +166,24 @@ Command addBvh(CLI::App& app) {
           }};
 }
 
-Command addInfo(CLI::App& app) {
+Command addInfo(CLI::App& app, const bool& verbose) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "info", "Print counts, bounds, surface area and volume of a model (needs no display)");
-  cmd->add_option("model", args->model, "Model file (JSON)")->required();
+      "info",
+      "Print counts, bounds, surface area and the surface checks of a model (components, "
+      "boundary and non-manifold edges, crossing triangle pairs, seam normal jump, control-point "
+      "distance, volume): in its own posture, a posture file's, or each frame of a BVH range "
+      "(needs no display)");
+  cmd->add_option("model", args->postures.model, "Model file (JSON)")->required();
+  addPostureOptions(cmd, args->postures);
   addSamplesOption(cmd, args->samples);
   addJsonFlag(cmd, args->json);
   addSmoothingOption(cmd, args->smoothing);
-  return {cmd, [args] { return runInfo(*args); }};
+  addQuietFlag(cmd, args->quiet, "No progress or notes on stderr");
+  return {cmd, [args, &verbose] {
+            human::setLogLevels(args->quiet, verbose);
+            return runInfo(*args);
+          }};
 }
 
 Command addCompare(CLI::App& app, const bool& verbose) {
@@ -258,13 +267,9 @@ int run(int argc, char** argv) {
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return std::string("human: ") + e.what() + "\nRun with --help for more information.\n";
   });
-  const std::vector<Command> commands = {addRender(app, verbose),
-                                         addExport(app, verbose),
-                                         addDigitized(app),
-                                         addBvh(app),
-                                         addInfo(app),
-                                         addCompare(app, verbose),
-                                         addEdit(app, verbose)};
+  const std::vector<Command> commands = {
+      addRender(app, verbose), addExport(app, verbose),  addDigitized(app),    addBvh(app),
+      addInfo(app, verbose),   addCompare(app, verbose), addEdit(app, verbose)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

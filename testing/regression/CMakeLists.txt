@@ -154,3 +154,36 @@ target_compile_definitions(human_surface_checks_vtk_tests PRIVATE HUMAN_DATA_DIR
 vtk_module_autoinit(TARGETS human_surface_checks_vtk_tests MODULES VTK::FiltersCore VTK::IOGeometry)
 gtest_discover_tests(human_surface_checks_vtk_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS "regression;export")
+
+# `human info` with a posture or a BVH range: its surface checks against the library's, computed
+# by a program of its own, and its bad input.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(human_info_checks_reference info_checks_reference.cpp)
+target_link_libraries(human_info_checks_reference PRIVATE human_core nlohmann_json::nlohmann_json)
+add_test(NAME info_posture_checks_agree_with_the_library
+  COMMAND bash ${here}/info_checks.sh $<TARGET_FILE:human>
+    $<TARGET_FILE:human_info_checks_reference> ${HUMAN_DATA_DIR}/default.json
+    ${out}/info_checks/shoulder_abduction_090 --posture
+    ${HUMAN_DATA_DIR}/postures/rom/shoulder_abduction_090.json)
+add_test(NAME info_bvh_frames_checks_agree_with_the_library
+  COMMAND bash ${here}/info_checks.sh $<TARGET_FILE:human>
+    $<TARGET_FILE:human_info_checks_reference> ${HUMAN_DATA_DIR}/default.json
+    ${out}/info_checks/walk --bvh ${HUMAN_DATA_DIR}/motion/walk_cmu.bvh 0:20:10 0 10 20)
+add_test(NAME info_missing_posture_exits_2_naming_it
+  COMMAND bash ${here}/expect_exit.sh 2 "no_such_posture\\.json" --
+    $<TARGET_FILE:human> info ${HUMAN_DATA_DIR}/default.json
+    --posture ${here}/data/no_such_posture.json)
+add_test(NAME info_bad_posture_exits_2_with_line_and_column
+  COMMAND bash ${here}/expect_exit.sh 2 "truncated\\.json:[0-9]+:[0-9]+: " --
+    $<TARGET_FILE:human> info ${HUMAN_DATA_DIR}/default.json --posture ${here}/data/truncated.json)
+add_test(NAME info_bad_frame_range_exits_2_naming_the_option
+  COMMAND bash ${here}/expect_exit.sh 2 "--frames 20:10: " --
+    $<TARGET_FILE:human> info ${HUMAN_DATA_DIR}/default.json
+    --bvh ${HUMAN_DATA_DIR}/motion/walk_cmu.bvh --frames 20:10)
+add_test(NAME info_frames_without_bvh_exits_2
+  COMMAND bash ${here}/expect_exit.sh 2 "--frames.*--bvh" --
+    $<TARGET_FILE:human> info ${HUMAN_DATA_DIR}/default.json --frames 0:10)
+set_tests_properties(info_posture_checks_agree_with_the_library
+  info_bvh_frames_checks_agree_with_the_library info_missing_posture_exits_2_naming_it
+  info_bad_posture_exits_2_with_line_and_column info_bad_frame_range_exits_2_naming_the_option
+  info_frames_without_bvh_exits_2 PROPERTIES TIMEOUT 60 LABELS "regression;cli")
