@@ -145,19 +145,19 @@ void printChecks(const PoseChecks& c, const Body& body) {
     row("seam normal jump", "not measured (a subdivision surface has no patch seams)");
   }
   const std::string at = placeText(body, r.worstControlPoint);
-  row("control points", fmt("within %.3f mm of the surface", r.controlPointDistance * 1e3) +
-                            (at.empty() || r.controlPointDistance == 0 ? "" : "  (" + at + ")"));
+  row("control points", fmt("within %.3g mm of the surface", r.controlPointDistance * 1e3) +
+                            (at.empty() || r.controlPointDistance < 1e-9 ? "" : "  (" + at + ")"));
 }
 
 void printFrameLine(const char* label, long long components, long long boundary, long long nm,
                     long long crossings, const std::string& seam, double distance, double volume) {
-  std::printf("%5s %10lld %9lld %13lld %10s %9s %11.3f %9.3f\n", label, components, boundary, nm,
+  std::printf("%5s  %10lld %9lld %13lld %10s %9s %11.3g %9.3f\n", label, components, boundary, nm,
               grouped(crossings).c_str(), seam.c_str(), distance * 1e3, volume * 1e3);
 }
 
 // One line a frame, then the worst of each measure and the volume's range.
 void printFrames(const std::vector<PoseChecks>& frames, const Json& worst) {
-  std::printf("%5s %10s %9s %13s %10s %9s %11s %9s\n", "frame", "components", "boundary",
+  std::printf("%5s  %10s %9s %13s %10s %9s %11s %9s\n", "frame", "components", "boundary",
               "non-manifold", "crossings", "seam deg", "control mm", "volume L");
   auto seam = [](const Json& v) {
     return v.is_null() ? std::string("-") : fmt("%.2g", v.get<double>());
