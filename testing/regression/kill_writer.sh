@@ -21,10 +21,12 @@ for k in $(seq "$times"); do
   # A temporary file left behind means the kill landed inside a save.
   ls "$dir"/model.json.tmp.* >/dev/null 2>&1 && kills_mid_save=$((kills_mid_save + 1))
   rm -f "$dir"/model.json.tmp.* "$dir"/model.json.bak.tmp.*
-  "$human" info --json "$target" >"$dir/info.txt" 2>&1 || {
+  # The coarsest surface: info reads the whole model either way, and its surface checks at
+  # the default samples would make the 80 reads take most of the test's time.
+  "$human" info --json --samples 2 "$target" >"$dir/info.txt" 2>&1 || {
     cat "$dir/info.txt"; fail "after kill $k the model file is not whole"; }
   if [ -e "$target.bak" ]; then
-    "$human" info --json "$target.bak" >"$dir/info.txt" 2>&1 || {
+    "$human" info --json --samples 2 "$target.bak" >"$dir/info.txt" 2>&1 || {
       cat "$dir/info.txt"; fail "after kill $k the backup is not whole"; }
   fi
   name=$(sed -n 's/^ *"name": "\(.*\)",$/\1/p' "$target" | head -n 1)
