@@ -3,12 +3,14 @@
 // interpolation, 3 standards and 5 standards from top to bottom, and figure 6-5 (the five
 // standards side by side, 180 to 20 degrees), all seen from the side.
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "human/io.h"
 #include "human/shapes.h"
 #include "human/tessellate.h"
+#include "human/widgets/private_x_server.h"
 #include "human/widgets/render.h"
 #include "joint_study.h"
 
@@ -61,6 +63,10 @@ int main(int argc, char** argv) {
   }
   const std::string data = argv[1], out = argv[2];
   try {
+    // Its own Xvfb (-displayfd picks a free display), so that it cannot race with the servers
+    // of the tests that run beside it, as `xvfb-run -a` could.
+    std::optional<human::widgets::PrivateXServer> xserver;
+    if (human::widgets::PrivateXServer::needed()) xserver.emplace(1600, 1200, false);
     const Body leg = loadBody(data + "/leg.json");
     const JointShapes five = loadJointShapes(data + "/right_knee.shapes.json");
     const JointShapes three = study::subset(five, kKnee, {0, 80, 160});
