@@ -172,6 +172,42 @@ void makePipe(int fds[2]) {
   }
 }
 
+// Reads what Xvfb writes on -displayfd once it accepts connections: the display number it
+// chose and a newline. On failure returns what was read and says why in `failure`; a server
+// that died is reaped and `pid` set to -1.
+std::string readDisplayNumber(int fd, pid_t& pid, bool verbose, std::string& failure) {
+  std::string number;
+  const auto deadline = std::chrono::steady_clock::now() + kStartTimeout;
+  while (failure.empty()) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      failure =
+          "Xvfb did not report a display within " + std::to_string(kStartTimeout.count()) + " s";
+      break;
+    }
+    pollfd p = {fd, POLLIN, 0};
+    const int ready = poll(&p, 1, static_cast<int>(left.count()));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    char buffer[32];
+    const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      // Closed without a number: the server died. Reap it to say how.
+      const int status = reap(pid);
+      gServerPid = 0;
+      pid = -1;
+      failure = "Xvfb " + describe(status) + " before it reported a display" +
+                (verbose ? "" : " (run with --verbose to see its messages)");
+      break;
+    }
+    number.append(buffer, static_cast<size_t>(n));
+    if (number.find('\n') != std::string::npos) break;
+  }
+  return number;
+}
+
 }  // namespace
 
 bool PrivateXServer::needed() {
@@ -262,37 +298,8 @@ PrivateXServer::PrivateXServer(int width, int height, bool verbose) {
     throw XServerError("cannot run " + xvfb + ": " + errnoText(execErrno));
   }
 
-  // Xvfb writes the display number it chose, and a newline, once it accepts connections.
-  std::string number;
-  const auto deadline = std::chrono::steady_clock::now() + kStartTimeout;
   std::string failure;
-  while (failure.empty()) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      failure =
-          "Xvfb did not report a display within " + std::to_string(kStartTimeout.count()) + " s";
-      break;
-    }
-    pollfd p = {displayPipe[0], POLLIN, 0};
-    const int ready = poll(&p, 1, static_cast<int>(left.count()));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) continue;
-    char buffer[32];
-    const ssize_t n = read(displayPipe[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      // Closed without a number: the server died. Reap it to say how.
-      const int status = reap(pid_);
-      gServerPid = 0;
-      pid_ = -1;
-      failure = "Xvfb " + describe(status) + " before it reported a display" +
-                (verbose ? "" : " (run with --verbose to see its messages)");
-      break;
-    }
-    number.append(buffer, static_cast<size_t>(n));
-    if (number.find('\n') != std::string::npos) break;
-  }
+  std::string number = readDisplayNumber(displayPipe[0], pid_, verbose, failure);
   close(displayPipe[0]);
   if (!failure.empty()) {
     stop();

@@ -105,6 +105,76 @@ void fit(vtkCamera* camera, const double b[6], const Eigen::Vector3d& dir,
   camera->SetClippingRange(std::max(distance - 1.1 * radius, 1e-3), distance + 1.1 * radius);
 }
 
+// A camera that frames `bounds` in one of the views, for panels of the given aspect.
+void fitView(vtkCamera* camera, const double bounds[6], View view, double aspect) {
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  switch (view) {
+    case View::Front:
+      fit(camera, bounds, -y, z, aspect);
+      break;
+    case View::Side:
+      fit(camera, bounds, -x, z, aspect);
+      break;
+    case View::Top:
+      fit(camera, bounds, -z, y, aspect);
+      break;
+    case View::Global: {
+      const double az = radians(35.0), el = radians(20.0);
+      const Eigen::Vector3d dir =
+          -Eigen::Vector3d(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
+      fit(camera, bounds, dir, (z - z.dot(dir) * dir).normalized(), aspect);
+      break;
+    }
+  }
+}
+
+vtkSmartPointer<vtkTextActor> captionText(const std::string& s, int size) {
+  vtkNew<vtkTextActor> t;
+  t->SetInput(s.c_str());
+  t->SetTextScaleModeToNone();
+  vtkTextProperty* tp = t->GetTextProperty();
+  tp->SetFontFamilyToArial();
+  tp->SetFontSize(size);
+  tp->SetColor(kText[0], kText[1], kText[2]);
+  tp->SetVerticalJustificationToCentered();
+  return vtkSmartPointer<vtkTextActor>(t);
+}
+
+// The strip under the panels: the colour bar of the distances and its title.
+vtkSmartPointer<vtkRenderer> distanceLegend(vtkLookupTable* lut, double maxDistance,
+                                            const std::string& title, int W, int H, int legendH) {
+  auto legend = vtkSmartPointer<vtkRenderer>::New();
+  legend->SetViewport(0, 0, 1, static_cast<double>(legendH) / H);
+  legend->SetBackground(kViewBottom[0], kViewBottom[1], kViewBottom[2]);
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(lut);
+  bar->SetOrientationToHorizontal();
+  // Labels on round numbers where the range allows: every 5 or every 1.
+  int labels = 6;
+  if (std::fmod(maxDistance, 5) == 0 && maxDistance / 5 <= 12) labels = maxDistance / 5 + 1;
+  if (std::fmod(maxDistance, 1) == 0 && maxDistance <= 12) labels = maxDistance + 1;
+  bar->SetNumberOfLabels(labels);
+  bar->SetLabelFormat("%.0f");
+  bar->SetPosition(0.30, 0.38);
+  bar->SetPosition2(0.64, 0.58);
+  bar->UnconstrainedFontSizeOn();
+  bar->SetTextPositionToPrecedeScalarBar();
+  vtkTextProperty* t = bar->GetLabelTextProperty();
+  t->SetFontFamilyToArial();
+  t->SetFontSize(13);
+  t->SetColor(kText[0], kText[1], kText[2]);
+  t->ShadowOff();
+  t->BoldOff();
+  t->ItalicOff();
+  legend->AddActor2D(bar);
+  vtkSmartPointer<vtkTextActor> caption = captionText(title, 14);
+  caption->GetTextProperty()->SetJustificationToRight();
+  caption->SetPosition(0.29 * W, 0.62 * legendH);
+  legend->AddActor2D(caption);
+  return legend;
+}
+
 }  // namespace
 
 void renderSideBySide(const human::Body& body, const std::vector<SideBySidePanel>& panels,
@@ -143,41 +213,11 @@ void renderSideBySide(const human::Body& body, const std::vector<SideBySidePanel
   const int n = static_cast<int>(panels.size());
   const int gap = 2, cell = (W - (n - 1) * gap) / n;
   const double aspect = static_cast<double>(cell) / std::max(sceneTop - sceneBottom, 1);
-  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
-                        z = Eigen::Vector3d::UnitZ();
-  switch (options.view) {
-    case View::Front:
-      fit(camera, bounds, -y, z, aspect);
-      break;
-    case View::Side:
-      fit(camera, bounds, -x, z, aspect);
-      break;
-    case View::Top:
-      fit(camera, bounds, -z, y, aspect);
-      break;
-    case View::Global: {
-      const double az = radians(35.0), el = radians(20.0);
-      const Eigen::Vector3d dir =
-          -Eigen::Vector3d(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
-      fit(camera, bounds, dir, (z - z.dot(dir) * dir).normalized(), aspect);
-      break;
-    }
-  }
+  fitView(camera, bounds, options.view, aspect);
 
   const double maxDistance = std::max(options.distanceMax, 1e-9);
   vtkSmartPointer<vtkLookupTable> lut = distanceColours(maxDistance);
   vtkSmartPointer<vtkActor> dots = controlPointActor(body);
-  auto text = [](const std::string& s, int size) {
-    vtkNew<vtkTextActor> t;
-    t->SetInput(s.c_str());
-    t->SetTextScaleModeToNone();
-    vtkTextProperty* tp = t->GetTextProperty();
-    tp->SetFontFamilyToArial();
-    tp->SetFontSize(size);
-    tp->SetColor(kText[0], kText[1], kText[2]);
-    tp->SetVerticalJustificationToCentered();
-    return vtkSmartPointer<vtkTextActor>(t);
-  };
   for (int k = 0; k < n; ++k) {
     const SideBySidePanel& p = panels[k];
     const int x0 = k * (cell + gap), x1 = k == n - 1 ? W : x0 + cell;
@@ -185,7 +225,7 @@ void renderSideBySide(const human::Body& body, const std::vector<SideBySidePanel
     vtkNew<vtkRenderer> strip;
     strip->SetViewport(fx0, static_cast<double>(sceneTop) / H, fx1, 1);
     strip->SetBackground(kViewTop[0], kViewTop[1], kViewTop[2]);
-    vtkSmartPointer<vtkTextActor> caption = text(p.caption, 15);
+    vtkSmartPointer<vtkTextActor> caption = captionText(p.caption, 15);
     caption->SetPosition(10, captionH / 2.0);
     strip->AddActor2D(caption);
     window->AddRenderer(strip);
@@ -223,37 +263,8 @@ void renderSideBySide(const human::Body& body, const std::vector<SideBySidePanel
 
     window->AddRenderer(r);
   }
-  if (anyDistances) {
-    vtkNew<vtkRenderer> legend;
-    legend->SetViewport(0, 0, 1, static_cast<double>(legendH) / H);
-    legend->SetBackground(kViewBottom[0], kViewBottom[1], kViewBottom[2]);
-    vtkNew<vtkScalarBarActor> bar;
-    bar->SetLookupTable(lut);
-    bar->SetOrientationToHorizontal();
-    // Labels on round numbers where the range allows: every 5 or every 1.
-    int labels = 6;
-    if (std::fmod(maxDistance, 5) == 0 && maxDistance / 5 <= 12) labels = maxDistance / 5 + 1;
-    if (std::fmod(maxDistance, 1) == 0 && maxDistance <= 12) labels = maxDistance + 1;
-    bar->SetNumberOfLabels(labels);
-    bar->SetLabelFormat("%.0f");
-    bar->SetPosition(0.30, 0.38);
-    bar->SetPosition2(0.64, 0.58);
-    bar->UnconstrainedFontSizeOn();
-    bar->SetTextPositionToPrecedeScalarBar();
-    vtkTextProperty* t = bar->GetLabelTextProperty();
-    t->SetFontFamilyToArial();
-    t->SetFontSize(13);
-    t->SetColor(kText[0], kText[1], kText[2]);
-    t->ShadowOff();
-    t->BoldOff();
-    t->ItalicOff();
-    legend->AddActor2D(bar);
-    vtkSmartPointer<vtkTextActor> title = text(options.legend, 14);
-    title->GetTextProperty()->SetJustificationToRight();
-    title->SetPosition(0.29 * W, 0.62 * legendH);
-    legend->AddActor2D(title);
-    window->AddRenderer(legend);
-  }
+  if (anyDistances)
+    window->AddRenderer(distanceLegend(lut, maxDistance, options.legend, W, H, legendH));
   window->Render();
   writePng(window, path);
 }
