@@ -1,7 +1,6 @@
 # The `human` executable: option parsing and the subcommands; the work is done by libhuman
 # (human_core) and human_widgets, whose public headers carry no VTK type.
 find_package(CLI11 REQUIRED CONFIG)
-find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(human
   main.cpp
@@ -12,7 +11,6 @@ add_executable(human
   render_command.cpp
   sequence.cpp
 )
-target_link_libraries(human PRIVATE human_widgets human_core CLI11::CLI11
-                                    nlohmann_json::nlohmann_json)
+target_link_libraries(human PRIVATE human_widgets human_core CLI11::CLI11)
 target_compile_definitions(human PRIVATE HUMAN_VERSION="${PROJECT_VERSION}"
                                         HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")

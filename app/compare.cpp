@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "human/json.h"
 #include "human/log.h"
 #include "human/subdivision.h"
 #include "human/tessellate.h"
@@ -73,8 +73,14 @@ std::string mm(double m) { return fmt("%.2f", 1e3 * m); }
 std::string cm2(double m2) { return fmt("%.1f", 1e4 * m2); }
 std::string cm3(double m3) { return fmt("%.1f", 1e6 * m3); }
 
-nlohmann::ordered_json toJson(const Distances& d) {
-  return {{"max", d.max}, {"rms", d.rms}, {"count", d.count}};
+using Json = human::json::Value;
+
+Json toJson(const Distances& d) {
+  Json j = Json::object();
+  j["max"] = Json::of(d.max);
+  j["rms"] = Json::of(d.rms);
+  j["count"] = Json::of(d.count);
+  return j;
 }
 
 // Each vertex's distance (mm) to the nearest point of the same chain of `reference`.
@@ -120,33 +126,38 @@ void printJson(const CompareArgs& args, const Body& body, const std::vector<Surf
                int repeat) {
   const Mesh& card = *s[0].mesh;
   const size_t vertices = card.positions.size();
-  nlohmann::ordered_json j;
-  j["file"] = args.model;
-  j["name"] = body.name;
-  j["samples"] = args.samples;
-  j["vertices"] = vertices;
-  j["triangles"] = card.triangles.size();
-  j["units"] = "m, m^2, m^3, s";
+  Json j = Json::object();
+  j["file"] = Json::of(args.model);
+  j["name"] = Json::of(body.name);
+  j["samples"] = Json::of(args.samples);
+  j["vertices"] = Json::of(vertices);
+  j["triangles"] = Json::of(card.triangles.size());
+  j["units"] = Json::of("m, m^2, m^3, s");
   for (const Surface& x : s) {
-    nlohmann::ordered_json e;
+    Json e = Json::object();
     e["controlPoints"] = toJson(x.c.controlPointsAll);
     e["toCardinal"] = toJson(x.c.toReferenceAll);
-    e["area"] = x.c.area;
-    e["volume"] = x.c.volume;
-    e["seconds"] = {{"first", x.t.first}, {"median", x.t.median}, {"runs", repeat}};
-    if (x.smoothing != Smoothing::Cardinal) e["seconds"]["topology"] = x.t.topology;
-    if (x.smoothing == Smoothing::SubdivisionInterpolating) e["seconds"]["solve"] = x.t.solve;
-    e["segments"] = nlohmann::ordered_json::array();
+    e["area"] = Json::of(x.c.area);
+    e["volume"] = Json::of(x.c.volume);
+    Json& seconds = e["seconds"];
+    seconds["first"] = Json::of(x.t.first);
+    seconds["median"] = Json::of(x.t.median);
+    seconds["runs"] = Json::of(repeat);
+    if (x.smoothing != Smoothing::Cardinal) seconds["topology"] = Json::of(x.t.topology);
+    if (x.smoothing == Smoothing::SubdivisionInterpolating) seconds["solve"] = Json::of(x.t.solve);
+    Json& segments = e["segments"] = Json::array();
     for (int k = 0; k < body.size(); ++k) {
-      e["segments"].push_back({{"name", body.segment(k).name},
-                               {"controlPoints", toJson(x.c.controlPoints[k])},
-                               {"toCardinal", toJson(x.c.toReference[k])},
-                               {"area", x.c.measures[k].area},
-                               {"volume", x.c.measures[k].volume}});
+      Json g = Json::object();
+      g["name"] = Json::of(body.segment(k).name);
+      g["controlPoints"] = toJson(x.c.controlPoints[k]);
+      g["toCardinal"] = toJson(x.c.toReference[k]);
+      g["area"] = Json::of(x.c.measures[k].area);
+      g["volume"] = Json::of(x.c.measures[k].volume);
+      segments.push(std::move(g));
     }
-    j["surfaces"][smoothingName(x.smoothing)] = e;
+    j["surfaces"][smoothingName(x.smoothing)] = std::move(e);
   }
-  std::cout << j.dump(2) << "\n";
+  std::cout << json::dump(j, 2) << "\n";
 }
 
 // The table: one row a segment, then the whole figure.

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "human/json.h"
 #include "human/log.h"
 #include "human/mesh.h"
 #include "human/subdivision.h"
@@ -16,7 +16,12 @@
 namespace human::app {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using Json = human::json::Value;
+
+// Every member of `from` set in `into`, in order.
+void merge(Json& into, const Json& from) {
+  for (const auto& [key, value] : from.members) into[key] = value;
+}
 
 struct Counts {
   int segments = 0, chains = 0, rings = 0, points = 0;
@@ -64,36 +69,46 @@ PoseChecks checkPose(const Body& body, const Mesh& mesh, Smoothing smoothing, in
 // The seven measures, the components, and the segments with something to report (under
 // "segmentChecks": "segments" is the model's segment count here).
 Json checksJson(const PoseChecks& c, const Body& body) {
-  const Json report = Json::parse(surfaceReportJson(c.report, body));
-  Json out;
-  for (const auto& item : report.items()) {
-    out[item.key() == "segments" ? "segmentChecks" : item.key()] = item.value();
+  const Json report = json::parse(surfaceReportJson(c.report, body), "the surface report");
+  Json out = Json::object();
+  for (const auto& [key, value] : report.members) {
+    out[key == "segments" ? "segmentChecks" : key] = value;
   }
-  if (!c.seamMeasured) out["seamNormalJumpDeg"] = nullptr;
+  if (!c.seamMeasured) out["seamNormalJumpDeg"] = Json();
   return out;
 }
 
 Json boundsJson(const MeshMeasures& m) {
-  return {{"min", {m.boundsMin.x(), m.boundsMin.y(), m.boundsMin.z()}},
-          {"max", {m.boundsMax.x(), m.boundsMax.y(), m.boundsMax.z()}}};
+  auto point = [](const Eigen::Vector3d& p) {
+    Json a = Json::array();
+    for (int k = 0; k < 3; ++k) a.push(Json::of(p[k]));
+    return a;
+  };
+  Json b = Json::object();
+  b["min"] = point(m.boundsMin);
+  b["max"] = point(m.boundsMax);
+  return b;
 }
 
 // The worst of each measure over the frames: the largest, and for the volume the one farthest
 // from the mean (tissue keeps its volume, so any spread is a fault), with the range.
 Json worstJson(const std::vector<PoseChecks>& frames) {
-  Json w;
+  Json w = Json::object();
   auto most = [&](auto get) {
     auto best = get(frames.front().report);
     for (const PoseChecks& c : frames) best = std::max(best, get(c.report));
     return best;
   };
-  w["components"] = most([](const SurfaceReport& r) { return r.components; });
-  w["boundaryEdges"] = most([](const SurfaceReport& r) { return r.boundaryEdges; });
-  w["nonManifoldEdges"] = most([](const SurfaceReport& r) { return r.nonManifoldEdges; });
-  w["selfIntersections"] = most([](const SurfaceReport& r) { return r.selfIntersections; });
-  w["seamNormalJumpDeg"] = most([](const SurfaceReport& r) { return r.seamNormalJumpDeg; });
-  if (!frames.front().seamMeasured) w["seamNormalJumpDeg"] = nullptr;
-  w["controlPointDistance"] = most([](const SurfaceReport& r) { return r.controlPointDistance; });
+  w["components"] = Json::of(most([](const SurfaceReport& r) { return r.components; }));
+  w["boundaryEdges"] = Json::of(most([](const SurfaceReport& r) { return r.boundaryEdges; }));
+  w["nonManifoldEdges"] = Json::of(most([](const SurfaceReport& r) { return r.nonManifoldEdges; }));
+  w["selfIntersections"] =
+      Json::of(most([](const SurfaceReport& r) { return r.selfIntersections; }));
+  w["seamNormalJumpDeg"] =
+      Json::of(most([](const SurfaceReport& r) { return r.seamNormalJumpDeg; }));
+  if (!frames.front().seamMeasured) w["seamNormalJumpDeg"] = Json();
+  w["controlPointDistance"] =
+      Json::of(most([](const SurfaceReport& r) { return r.controlPointDistance; }));
   double sum = 0, low = frames.front().report.volume, high = low;
   for (const PoseChecks& c : frames) {
     sum += c.report.volume;
@@ -101,9 +116,9 @@ Json worstJson(const std::vector<PoseChecks>& frames) {
     high = std::max(high, c.report.volume);
   }
   const double mean = sum / static_cast<double>(frames.size());
-  w["volume"] = mean - low > high - mean ? low : high;
-  w["volumeMin"] = low;
-  w["volumeMax"] = high;
+  w["volume"] = Json::of(mean - low > high - mean ? low : high);
+  w["volumeMin"] = Json::of(low);
+  w["volumeMax"] = Json::of(high);
   return w;
 }
 
@@ -159,8 +174,8 @@ void printFrameLine(const char* label, long long components, long long boundary,
 void printFrames(const std::vector<PoseChecks>& frames, const Json& worst) {
   std::printf("%5s  %10s %9s %13s %10s %9s %11s %9s\n", "frame", "components", "boundary",
               "non-manifold", "crossings", "seam deg", "control mm", "volume L");
-  auto seam = [](const Json& v) {
-    return v.is_null() ? std::string("-") : fmt("%.2g", v.get<double>());
+  auto seam = [](const Json* v) {
+    return !v || v->type == Json::Type::Null ? std::string("-") : fmt("%.2g", v->number);
   };
   for (const PoseChecks& c : frames) {
     const SurfaceReport& r = c.report;
@@ -169,10 +184,10 @@ void printFrames(const std::vector<PoseChecks>& frames, const Json& worst) {
                    c.seamMeasured ? fmt("%.2g", r.seamNormalJumpDeg) : "-", r.controlPointDistance,
                    r.volume);
   }
-  auto count = [&](const char* key) { return worst[key].get<long long>(); };
-  auto number = [&](const char* key) { return worst[key].get<double>(); };
+  auto number = [&](const char* key) { return worst.find(key)->number; };
+  auto count = [&](const char* key) { return static_cast<long long>(number(key)); };
   printFrameLine("worst", count("components"), count("boundaryEdges"), count("nonManifoldEdges"),
-                 count("selfIntersections"), seam(worst["seamNormalJumpDeg"]),
+                 count("selfIntersections"), seam(worst.find("seamNormalJumpDeg")),
                  number("controlPointDistance"), number("volume"));
   const double low = number("volumeMin"), high = number("volumeMax");
   row("volume range", fmt("%.3f .. %.3f L  (%.2f %% of the smallest)", low * 1e3, high * 1e3,
@@ -208,36 +223,38 @@ int runInfo(const InfoArgs& args) {
   const std::string& model = args.postures.model;
 
   if (args.json) {
-    Json j;
-    j["file"] = model;
-    j["name"] = body.name;
-    if (!args.postures.posture.empty()) j["posture"] = args.postures.posture;
-    if (seq.fromBvh()) j["bvh"] = args.postures.bvh;
-    j["segments"] = c.segments;
-    j["chains"] = c.chains;
-    j["rings"] = c.rings;
-    j["points"] = c.points;
-    j["patches"] = patches;
-    j["samples"] = args.samples;
-    j["smoothing"] = smoothingName(args.smoothing);
-    j["vertices"] = vertices;
-    j["triangles"] = triangles;
+    Json j = Json::object();
+    j["file"] = Json::of(model);
+    j["name"] = Json::of(body.name);
+    if (!args.postures.posture.empty()) j["posture"] = Json::of(args.postures.posture);
+    if (seq.fromBvh()) j["bvh"] = Json::of(args.postures.bvh);
+    j["segments"] = Json::of(c.segments);
+    j["chains"] = Json::of(c.chains);
+    j["rings"] = Json::of(c.rings);
+    j["points"] = Json::of(c.points);
+    j["patches"] = Json::of(patches);
+    j["samples"] = Json::of(args.samples);
+    j["smoothing"] = Json::of(smoothingName(args.smoothing));
+    j["vertices"] = Json::of(vertices);
+    j["triangles"] = Json::of(triangles);
     if (seq.fromBvh()) {
       Json frames = Json::array();
       for (const PoseChecks& p : checks) {
-        Json f = {
-            {"frame", p.frame}, {"bounds", boundsJson(p.measures)}, {"area", p.measures.area}};
-        f.update(checksJson(p, body));
-        frames.push_back(f);
+        Json f = Json::object();
+        f["frame"] = Json::of(p.frame);
+        f["bounds"] = boundsJson(p.measures);
+        f["area"] = Json::of(p.measures.area);
+        merge(f, checksJson(p, body));
+        frames.push(std::move(f));
       }
-      j["frames"] = frames;
+      j["frames"] = std::move(frames);
       j["worst"] = worstJson(checks);
     } else {
       j["bounds"] = boundsJson(checks[0].measures);
-      j["area"] = checks[0].measures.area;
-      j.update(checksJson(checks[0], body));
+      j["area"] = Json::of(checks[0].measures.area);
+      merge(j, checksJson(checks[0], body));
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << json::dump(j, 2) << "\n";
     return kOk;
   }
 

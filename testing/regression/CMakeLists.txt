@@ -157,6 +157,7 @@ gtest_discover_tests(human_surface_checks_vtk_tests DISCOVERY_TIMEOUT 60
 
 # `human info` with a posture or a BVH range: its surface checks against the library's, computed
 # by a program of its own, and its bad input.
+# An outside JSON reader on purpose: it checks that what human writes parses as JSON elsewhere.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(human_info_checks_reference info_checks_reference.cpp)
 target_link_libraries(human_info_checks_reference PRIVATE human_core nlohmann_json::nlohmann_json)
