@@ -17,6 +17,10 @@
 #include "human/widgets/private_x_server.h"
 
 namespace human::app {
+namespace {
+const char* const kAxisNames[] = {"rx", "ry", "rz"};
+}  // namespace
+
 // 92160 -> "92,160"
 std::string grouped(long long v) {
   std::string digits = std::to_string(v < 0 ? -v : v), out;
@@ -40,7 +44,7 @@ human::LoadedModel load(const std::string& path, const std::vector<PoseOverride>
           for (const auto& c : r.items) {
             char buf[300];
             std::snprintf(buf, sizeof buf, "%s: %s %s %g degrees is outside its limits, set to %g",
-                          path.c_str(), p.segment.c_str(), "rx\0ry\0rz" + 3 * c.axis,
+                          path.c_str(), p.segment.c_str(), kAxisNames[c.axis],
                           human::degrees(c.requested), human::degrees(c.applied));
             notes.push_back(buf);
           }
