@@ -106,6 +106,9 @@ std::vector<char> degenerateTriangles(const Mesh& mesh) {
   return out;
 }
 
+// The crossing pairs among the triangles not in `skip`. The callers pass the degenerate
+// triangles (collinear corners): they have no plane for the exact test, and checkMesh counts them
+// apart, in `degenerateTriangles`, so none goes unreported.
 std::vector<std::pair<int32_t, int32_t>> crossingPairs(const Mesh& mesh,
                                                        const std::vector<char>& skip) {
   std::vector<std::pair<int32_t, int32_t>> out;

@@ -71,17 +71,23 @@ double emptyFrame(hw::ModellerWindow& w, bool furniture = true) {
   return t;
 }
 
-// A MOVE JOINT drag: press on the segment in FRONT, hold for the menu's first item, then
-// `frames` motion events of 2 pixels; each event renders, as in the live modeller.
-Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double* surface,
-           Stats* stillFrame, std::vector<double>& floor, std::vector<double>& t) {
-  hw::Modeller& m = w.modeller();
-  human::testing::Places at(m);
+// Presses on the segment in FRONT and holds for the menu's first item: MOVE JOINT.
+human::testing::EventScript startDrag(hw::ModellerWindow& w, const std::string& segment) {
+  const human::testing::Places at(w.modeller());
   human::testing::EventScript e(w.parts().interactor);
   const Eigen::Vector2i p = at.findSegment(hw::View::Front, segment);
   e.move(p.x(), p.y());
   e.press(hw::Button::Left);
   e.timer();
+  return e;
+}
+
+// A MOVE JOINT drag: press on the segment in FRONT, hold for the menu's first item, then
+// `frames` motion events of 2 pixels; each event renders, as in the live modeller.
+Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double* surface,
+           Stats* stillFrame, std::vector<double>& floor, std::vector<double>& t) {
+  hw::Modeller& m = w.modeller();
+  human::testing::EventScript e = startDrag(w, segment);
   std::vector<double> s, still;
   for (int k = 0; k < frames; ++k) {
     const int dx = (k / 20) % 2 ? -2 : 2;
@@ -109,12 +115,7 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
 Stats modelSide(hw::ModellerWindow& w, const std::string& segment, int frames,
                 std::pair<double, double>* parts = nullptr) {
   hw::Modeller& m = w.modeller();
-  human::testing::Places at(m);
-  human::testing::EventScript e(w.parts().interactor);
-  const Eigen::Vector2i p = at.findSegment(hw::View::Front, segment);
-  e.move(p.x(), p.y());
-  e.press(hw::Button::Left);
-  e.timer();
+  human::testing::EventScript e = startDrag(w, segment);
   m.setRenderEnabled(false);
   const uint64_t revision = m.editor().revision();
   std::vector<double> t, surface, grid;
