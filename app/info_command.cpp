@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "human/joined_surface.h"
 #include "human/json.h"
 #include "human/log.h"
 #include "human/mesh.h"
@@ -44,12 +45,22 @@ struct PoseChecks {
   MeshMeasures measures;
   SurfaceReport report;
   bool seamMeasured = true;
+  std::vector<std::string> junctions;  ///< joined surface: where each sleeve runs, and problems
 };
 
-PoseChecks checkPose(const Body& body, const Mesh& mesh, Smoothing smoothing, int frame) {
+PoseChecks checkPose(const Body& body, const Mesh& mesh, Smoothing smoothing, int frame,
+                     const JoinedSurface* joined) {
   PoseChecks c;
   c.frame = frame;
   c.measures = measure(mesh);
+  if (joined) {
+    c.report = checkJoinedSurface(body, *joined);
+    for (const Junction& j : joined->plan.junctions) {
+      c.junctions.push_back(describeJunction(body, joined->plan, j));
+    }
+    for (const std::string& p : joined->plan.problems) c.junctions.push_back("not joined: " + p);
+    return c;
+  }
   if (smoothing == Smoothing::Cardinal) {
     c.report = checkSurface(body, mesh);
     return c;
@@ -75,6 +86,11 @@ Json checksJson(const PoseChecks& c, const Body& body) {
     out[key == "segments" ? "segmentChecks" : key] = value;
   }
   if (!c.seamMeasured) out["seamNormalJumpDeg"] = Json();
+  if (!c.junctions.empty()) {
+    Json list = Json::array();
+    for (const std::string& j : c.junctions) list.push(Json::of(j));
+    out["junctions"] = list;
+  }
   return out;
 }
 
@@ -148,6 +164,7 @@ void printChecks(const PoseChecks& c, const Body& body) {
   for (const SurfaceComponent& k : r.componentList) closed += k.closed();
   row("volume", fmt("%.5f m^3  (sum over the components)", r.volume));
   row("components", fmt("%d  (%d closed)", r.components, closed));
+  for (const std::string& j : c.junctions) row("junction", j);
   row("boundary edges", grouped(r.boundaryEdges));
   row("non-manifold", grouped(r.nonManifoldEdges));
   row("self-crossing", grouped(r.selfIntersections) + " triangle pairs  (" +
@@ -212,7 +229,7 @@ int runInfo(const InfoArgs& args) {
     patches = surfacer.patches();
     vertices = mesh.positions.size();
     triangles = mesh.triangles.size();
-    checks.push_back(checkPose(body, mesh, args.smoothing, seq.frames()[k]));
+    checks.push_back(checkPose(body, mesh, args.smoothing, seq.frames()[k], surfacer.joined()));
     progress.step();
   }
   for (const std::string& n : seq.notes()) log(LogLevel::Note, "%s", n.c_str());

@@ -52,8 +52,9 @@ void addSmoothingOption(CLI::App* cmd, human::Smoothing& smoothing) {
   cmd->add_option_function<std::string>(
          "--smoothing", [&smoothing](const std::string& s) { smoothing = *parseSmoothing(s); },
          "cardinal (the thesis's patches), subdivision (Catmull-Clark limit of the control net) "
-         "or subdivision-interpolating (through the control points)")
-      ->check(CLI::IsMember({"cardinal", "subdivision", "subdivision-interpolating"}))
+         "subdivision-interpolating (through the control points) or joined (one closed "
+         "surface: the tubes joined at the branch joints, docs/junctions.md)")
+      ->check(CLI::IsMember({"cardinal", "subdivision", "subdivision-interpolating", "joined"}))
       ->default_str(smoothingName(smoothing));
 }
 

@@ -13,6 +13,7 @@ add_executable(human_unit_tests
   unit/digitized_test.cpp
   unit/document_test.cpp
   unit/io_test.cpp
+  unit/joined_surface_test.cpp
   unit/shapes_test.cpp
   unit/subdivision_test.cpp
   unit/surface_checks_test.cpp

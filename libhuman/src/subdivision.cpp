@@ -11,6 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "human/joined_surface.h"
 #include "human/samples.h"
 #include "human/tessellate.h"
 
@@ -20,6 +21,7 @@ std::optional<Smoothing> parseSmoothing(const std::string& name) {
   if (name == "cardinal") return Smoothing::Cardinal;
   if (name == "subdivision") return Smoothing::Subdivision;
   if (name == "subdivision-interpolating") return Smoothing::SubdivisionInterpolating;
+  if (name == "joined") return Smoothing::Joined;
   return std::nullopt;
 }
 
@@ -31,6 +33,8 @@ const char* smoothingName(Smoothing s) {
       return "subdivision";
     case Smoothing::SubdivisionInterpolating:
       return "subdivision-interpolating";
+    case Smoothing::Joined:
+      return "joined";
   }
   return "?";
 }
@@ -416,8 +420,10 @@ const Mesh& SubdivisionSurface::build(const Body& body) {
 struct Surfacer::Impl {
   Tessellator cardinal;
   SubdivisionSurface subdivision;
-  Impl(Smoothing s, int samples)
-      : cardinal(samples), subdivision(samples, s == Smoothing::SubdivisionInterpolating) {}
+  JoinedSurface joined;
+  int samples;
+  Impl(Smoothing s, int n)
+      : cardinal(n), subdivision(n, s == Smoothing::SubdivisionInterpolating), samples(n) {}
 };
 
 Surfacer::Surfacer(Smoothing smoothing, int samples)
@@ -428,14 +434,28 @@ Surfacer::~Surfacer() = default;
 const Mesh& Surfacer::build(const Body& body) {
   // update() builds in full the first time and whenever the topology changed.
   if (smoothing_ == Smoothing::Cardinal) return impl_->cardinal.update(body);
+  if (smoothing_ == Smoothing::Joined) {
+    JoinOptions o;
+    o.samples = impl_->samples;
+    impl_->joined = joinedSurface(body, o);
+    return impl_->joined.mesh;
+  }
   return impl_->subdivision.build(body);
 }
 
 const Mesh& Surfacer::mesh() const {
+  if (smoothing_ == Smoothing::Joined) return impl_->joined.mesh;
   return smoothing_ == Smoothing::Cardinal ? impl_->cardinal.mesh() : impl_->subdivision.mesh();
 }
 
+const JoinedSurface* Surfacer::joined() const {
+  return smoothing_ == Smoothing::Joined ? &impl_->joined : nullptr;
+}
+
 int Surfacer::patches() const {
+  if (smoothing_ == Smoothing::Joined) {
+    return impl_->joined.patches;
+  }
   return smoothing_ == Smoothing::Cardinal ? impl_->cardinal.stats().patchesTotal
                                            : impl_->subdivision.stats().cageFaces;
 }

@@ -2,17 +2,20 @@
 // posed by every file of data/postures/rom and by every tenth frame of data/motion/walk_cmu.bvh,
 // tessellated and checked; one Markdown table row per posture, the volume against rest, and
 // the time the checks take on the full figure.
-//   surface_report [DATA_DIR] [--samples S] [--no-bvh]
+// With --joined, the one closed surface of human/joined_surface.h instead of the seven tubes.
+//   surface_report [DATA_DIR] [--samples S] [--no-bvh] [--joined] [--only NAME]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "human/bvh.h"
 #include "human/io.h"
+#include "human/joined_surface.h"
 #include "human/posture.h"
 #include "human/retarget.h"
 #include "human/shapes.h"
@@ -65,9 +68,14 @@ void printRow(const Row& row, double restVolume) {
 int main(int argc, char** argv) {
   std::string data = HUMAN_DATA_DIR;
   int samples = 9;
-  bool bvh = true;
+  bool bvh = true, joined = false;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) {
+    if (!std::strcmp(argv[i], "--joined")) {
+      joined = true;
+    } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
+      only = argv[++i];
+    } else if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) {
       samples = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--no-bvh")) {
       bvh = false;
@@ -83,9 +91,30 @@ int main(int argc, char** argv) {
 
     const auto check = [&](Body body, const std::string& name) {
       applyJointShapes(body, shapes);
-      const Mesh& mesh = tess.build(body);
-      Row row{name, checkSurface(body, mesh), ""};
-      row.worst = worstSegments(row.report, body);
+      Row row;
+      row.name = name;
+      if (joined) {
+        JoinOptions o;
+        o.samples = samples;
+        const JoinedSurface j = joinedSurface(body, o);
+        SurfaceCheckOptions co;
+        if (!only.empty()) co.pairsKept = 1u << 30;
+        row.report = checkJoinedSurface(body, j, co);
+        for (const std::string& p : j.plan.problems) row.worst += "not joined: " + p + "; ";
+      } else {
+        row.report = checkSurface(body, tess.build(body));
+      }
+      row.worst += worstSegments(row.report, body);
+      if (!only.empty()) {
+        // Which segments the crossing pairs join, for finding the fault.
+        std::map<std::string, int> pairs;
+        for (const IntersectingPair& p : row.report.pairs) {
+          const std::string a = p.segmentA >= 0 ? body.segment(p.segmentA).name : "?";
+          const std::string b = p.segmentB >= 0 ? body.segment(p.segmentB).name : "?";
+          ++pairs[std::min(a, b) + " x " + std::max(a, b)];
+        }
+        for (const auto& [k, v] : pairs) std::printf("  %s: %d\n", k.c_str(), v);
+      }
       return row;
     };
 
@@ -109,9 +138,12 @@ int main(int argc, char** argv) {
 
     std::vector<Row> rows;
     rows.push_back(check(model, "rest"));
+    if (!only.empty() && only != "rest") rows.clear();
     std::vector<std::string> files;
     for (const auto& e : std::filesystem::directory_iterator(data + "/postures/rom")) {
-      if (e.path().extension() == ".json") files.push_back(e.path().string());
+      if (e.path().extension() == ".json" && (only.empty() || e.path().stem() == only)) {
+        files.push_back(e.path().string());
+      }
     }
     std::sort(files.begin(), files.end());
     for (const std::string& f : files) {

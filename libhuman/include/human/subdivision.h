@@ -18,9 +18,10 @@ enum class Smoothing {
   Cardinal,                  ///< the thesis's cardinal patches: through every control point
   Subdivision,               ///< Catmull-Clark limit surface of the control net taken as cage
   SubdivisionInterpolating,  ///< Catmull-Clark limit of a cage solved to pass through the points
+  Joined,  ///< the cardinal tubes cut back and joined by sleeves: one closed surface
 };
 
-/// "cardinal", "subdivision" or "subdivision-interpolating"; nullopt for anything else.
+/// "cardinal", "subdivision", "subdivision-interpolating" or "joined"; nullopt for anything else.
 std::optional<Smoothing> parseSmoothing(const std::string& name);
 /// The name parseSmoothing() reads.
 const char* smoothingName(Smoothing s);
@@ -73,6 +74,8 @@ class SubdivisionSurface {
   std::unique_ptr<Impl> impl_;
 };
 
+struct JoinedSurface;
+
 /// Makes the surface with any Smoothing, keeping its topology between calls.
 class Surfacer {
  public:
@@ -87,6 +90,8 @@ class Surfacer {
   Smoothing smoothing() const { return smoothing_; }
   /// Patches of the last build: cardinal patches, or faces of the subdivision cage.
   int patches() const;
+  /// The last joined surface with its plan (Smoothing::Joined), or nullptr.
+  const JoinedSurface* joined() const;
 
  private:
   Smoothing smoothing_;

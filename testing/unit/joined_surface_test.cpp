@@ -1,0 +1,104 @@
+#include "human/joined_surface.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "human/compare.h"
+#include "human/io.h"
+#include "human/posture.h"
+#include "human/shapes.h"
+#include "human/surface_checks.h"
+#include "human/tessellate.h"
+
+using namespace human;
+
+namespace {
+
+Body defaultFigure(const std::string& posture = "") {
+  const std::string path = std::string(HUMAN_DATA_DIR) + "/default.json";
+  Body body = loadBody(path);
+  if (!posture.empty()) {
+    applyPosture(body, loadPosture(std::string(HUMAN_DATA_DIR) + "/postures/rom/" + posture));
+  }
+  applyJointShapes(body, loadBodyJointShapes(body, path));
+  return body;
+}
+
+}  // namespace
+
+TEST(JoinedSurface, TheDefaultFigureIsOneClosedManifoldSurface) {
+  const Body body = defaultFigure();
+  const JoinedSurface s = joinedSurface(body);
+  EXPECT_TRUE(s.plan.problems.empty()) << s.plan.problems.front();
+  // Two branch joints: the pelvis (lower torso, two legs) and the upper torso (neck, two arms).
+  EXPECT_EQ(s.plan.junctions.size(), 6u);
+  const SurfaceReport r = checkMesh(s.mesh, body.size());
+  EXPECT_EQ(r.components, 1);
+  EXPECT_EQ(r.boundaryEdges, 0);
+  EXPECT_EQ(r.nonManifoldEdges, 0);
+  EXPECT_EQ(r.degenerateTriangles, 0);
+  // The seven tubes' volumes overlap where they are pushed into each other; one surface
+  // encloses less than their sum.
+  Tessellator tess;
+  EXPECT_LT(r.volume, measure(tess.build(body)).volume);
+  EXPECT_GT(r.volume, 0.8 * measure(tess.build(body)).volume);
+}
+
+TEST(JoinedSurface, SleevesMeetBothTubesWithTheirTangentPlanes) {
+  const Body body = defaultFigure();
+  const JoinedSurface s = joinedSurface(body);
+  EXPECT_LT(junctionSeamJumpDeg(body, s.plan, 9), 1e-6);
+  const auto world = body.worldTransforms();
+  for (const Junction& j : s.plan.junctions) {
+    const ChainSurface child(body, s.plan.chains[j.childChain], world);
+    for (double x : {0.0, 0.13, 0.5, 0.77}) {
+      // At t = 1 the sleeve is the child's ring curve, where the child's tube starts.
+      const PatchSample b = evaluateSleeve(body, world, s.plan, j, x, 1);
+      EXPECT_LT((b.position - child.at(j.ring, child.points() * x).position).norm(), 1e-12);
+      // In between it leaves the parent's surface: it is not the parent's seam curve.
+      const PatchSample m = evaluateSleeve(body, world, s.plan, j, x, 0.5);
+      EXPECT_GT((m.position - b.position).norm(), 1e-4);
+    }
+  }
+}
+
+TEST(JoinedSurface, SleevesStartOnTheParentsSurface) {
+  const Body body = defaultFigure();
+  const JoinedSurface s = joinedSurface(body);
+  const auto world = body.worldTransforms();
+  // The seven tubes, finely tessellated: the sleeves' first rows lie on them.
+  Tessellator fine(33);
+  const TriangleDistance tubes(fine.build(body));
+  for (const Junction& j : s.plan.junctions) {
+    for (int i = 0; i < 24; ++i) {
+      const PatchSample a = evaluateSleeve(body, world, s.plan, j, i / 24.0, 0);
+      EXPECT_LT(tubes.distance(a.position), 2e-4) << describeJunction(body, s.plan, j);
+    }
+  }
+}
+
+TEST(JoinedSurface, KeptControlPointsLieOnTheSurface) {
+  const Body body = defaultFigure();
+  const JoinedSurface s = joinedSurface(body);
+  const SurfaceReport r = checkJoinedSurface(body, s);
+  EXPECT_LT(r.controlPointDistance, 1e-9);
+  EXPECT_LT(r.seamNormalJumpDeg, 1e-6);
+  // Junctions replace the rings inside the parent tubes: some points are not kept.
+  int dropped = 0;
+  for (const auto& chain : s.keptPoints) {
+    for (char k : chain) dropped += !k;
+  }
+  EXPECT_GT(dropped, 0);
+}
+
+TEST(JoinedSurface, StaysOneClosedSurfaceInPostures) {
+  for (const char* p : {"hip_flexion_090.json", "shoulder_abduction_090.json", "sitting.json"}) {
+    const Body body = defaultFigure(p);
+    const JoinedSurface s = joinedSurface(body);
+    const SurfaceReport r = checkMesh(s.mesh, body.size());
+    EXPECT_EQ(r.components, 1) << p;
+    EXPECT_EQ(r.boundaryEdges, 0) << p;
+    EXPECT_EQ(r.nonManifoldEdges, 0) << p;
+  }
+}
