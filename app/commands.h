@@ -46,7 +46,8 @@ struct RenderArgs {
   Size size;
   int samples = 9;  ///< tessellation samples per patch edge
   bool skeleton = true;
-  int timeFrames = 0;  ///< extra frames to render and time (reported on stderr)
+  int timeFrames = 0;              ///< extra frames to render and time (reported on stderr)
+  std::vector<std::string> focus;  ///< segments the cameras frame (first frame's surface)
 };
 int runRender(const RenderArgs& args);
 

@@ -88,6 +88,10 @@ Command addRender(CLI::App& app, const bool& verbose) {
   drawSurface->excludes(drawGrid)->excludes(drawBoth);
   drawGrid->excludes(drawBoth);
   addBackgroundOption(cmd, a.background);
+  cmd->add_option("--focus", a.focus,
+                  "Frame the views on these segments (comma-separated names, e.g. "
+                  "right_clavicle,right_upper_arm) instead of the whole figure")
+      ->delimiter(',');
   cmd->add_option("--reference", a.reference,
                   "Baseline PNG to compare with ({frame} allowed); exit 1 above the threshold, "
                   "writing a difference image");

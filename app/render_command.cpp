@@ -118,6 +118,27 @@ bool differs(const RenderArgs& args, const std::string& output, int frame, bool 
   return false;
 }
 
+// Frames the cameras on the vertices of the chosen segments, with a margin.
+void fitFocus(human::widgets::FrameRenderer& renderer, const human::Mesh& mesh,
+              const std::vector<char>& focus) {
+  double b[6] = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    const int s = mesh.segment[v];
+    if (s < 0 || s >= static_cast<int>(focus.size()) || !focus[s]) continue;
+    for (int a = 0; a < 3; ++a) {
+      b[2 * a] = std::min(b[2 * a], mesh.positions[v][a]);
+      b[2 * a + 1] = std::max(b[2 * a + 1], mesh.positions[v][a]);
+    }
+  }
+  if (b[0] > b[1]) return;
+  const double margin = 0.1 * std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4]});
+  for (int a = 0; a < 3; ++a) {
+    b[2 * a] -= margin;
+    b[2 * a + 1] += margin;
+  }
+  renderer.fitCameras(b);
+}
+
 }  // namespace
 
 int runRender(const RenderArgs& args) {
@@ -152,6 +173,12 @@ int runRender(const RenderArgs& args) {
     xserver.emplace(args.size.width, args.size.height, logs(LogLevel::Detail));
   }
 
+  std::vector<char> focus(seq.model().size(), 0);
+  for (const std::string& name : args.focus) {
+    const int s = seq.model().find(name);
+    if (s < 0) throw ParseError("--focus: the model has no segment '" + name + "'");
+    focus[s] = 1;
+  }
   human::Surfacer surfacer(args.smoothing, args.samples);
   human::widgets::FrameRenderer renderer(options);
   if (bodies.size() > 1) {
@@ -175,6 +202,7 @@ int runRender(const RenderArgs& args) {
                          " gives a surface that is not finite");
       }
     }
+    if (k == 0 && !args.focus.empty()) fitFocus(renderer, mesh, focus);
     if (options.render.four) renderer.setInfoText(infoText(body, args, seq, surfacer, mesh));
     renderer.show(body, mesh);
     if (args.timeFrames > 0 && k == 0) {

@@ -43,6 +43,7 @@ class Builder {
       if (j.port.kind == JunctionPort::Hole) markHole(j);
     }
     for (TubeGrid& g : grids_) tubeTriangles(g);
+    tag(out_.triangleJunction.size(), -1, 0);
     for (const Junction& j : plan.junctions) sleeve(j);
     keptPoints();
     return std::move(out_);
@@ -58,6 +59,16 @@ class Builder {
     m.segment.push_back(segment);
     m.chainOfVertex.push_back(chain);
     return static_cast<int>(m.positions.size()) - 1;
+  }
+
+  void tag(size_t from, int junction, char kind) {
+    const size_t n = out_.mesh.triangles.size();
+    out_.triangleJunction.resize(n, -1);
+    out_.triangleKind.resize(n, 0);
+    for (size_t t = from; t < n; ++t) {
+      out_.triangleJunction[t] = junction;
+      out_.triangleKind[t] = kind;
+    }
   }
 
   void grid(int c) {
@@ -151,10 +162,14 @@ class Builder {
     }
     // Trace the loop from its lowest-left corner.
     std::vector<int> stair;
+    std::vector<Eigen::Vector2d> stairAt;  // in the hole's frame: the ellipse is the unit circle
     std::pair<int, int> at = next.begin()->first;
     const std::pair<int, int> first = at;
     do {
       stair.push_back(g.vertex(at.first, at.second));
+      // The angle about the centre, the ellipse taken as the unit circle.
+      stairAt.emplace_back((static_cast<double>(at.second) / g.T - p.v0) / p.rv,
+                           (static_cast<double>(at.first) / g.T - p.u0) / p.ru);
       const auto it = next.find(at);
       if (it == next.end()) throw std::logic_error("a hole's border does not close");
       at = it->second;
@@ -164,42 +179,81 @@ class Builder {
     const ChainSurface& ps = surfaces_[j.parentChain];
     const int K = surfaces_[j.childChain].points() * (o_.samples - 1);
     std::vector<int> loop;
+    std::vector<Eigen::Vector2d> loopAt;
     for (int i = 0; i < K; ++i) {
+      const double a = p.phase + 2 * M_PI * i / K;
+      loopAt.emplace_back(std::cos(a), std::sin(a));
       const joined::PortPoint q = joined::portAt(ps, p, static_cast<double>(i) / K);
       loop.push_back(addVertex(q.position, q.normal, {q.u, q.v}, ps.segmentAt(q.u), j.parentChain));
     }
-    holeLoops_[&j - out_.plan.junctions.data()] = loop;
-    zip(stair, loop);
+    const int index = static_cast<int>(&j - out_.plan.junctions.data());
+    holeLoops_[index] = loop;
+    const size_t from = out_.mesh.triangles.size();
+    zip(stair, stairAt, loop, loopAt);
+    tag(from, index, 1);
   }
 
-  // Triangles between two loops running the same way round, the outer one first: each step
-  // advances on the loop whose next diagonal is shorter.
-  void zip(const std::vector<int>& a, const std::vector<int>& b) {
-    const auto& P = out_.mesh.positions;
+  // Triangles between two loops about the origin of the plane they are given in, both
+  // counter-clockwise, the outer one (a) first. Both start at their smallest angle; each step
+  // adds the triangle on the next vertex of one loop: the one that is counter-clockwise and
+  // holds no other vertex of the step, the shorter new diagonal when both are, else the one
+  // whose next vertex comes first by angle.
+  void zip(const std::vector<int>& a, const std::vector<Eigen::Vector2d>& pa,
+           const std::vector<int>& b, const std::vector<Eigen::Vector2d>& pb) {
+    auto start = [](const std::vector<Eigen::Vector2d>& p, std::vector<double>& angle) {
+      const int n = static_cast<int>(p.size());
+      int first = 0;
+      std::vector<double> raw(n);
+      for (int i = 0; i < n; ++i) {
+        raw[i] = std::atan2(p[i].y(), p[i].x());
+        if (raw[i] < 0) raw[i] += 2 * M_PI;
+        if (raw[i] < raw[first]) first = i;
+      }
+      angle.resize(n + 1);
+      for (int i = 0; i <= n; ++i) {
+        angle[i] = raw[(first + i) % n];
+        while (i > 0 && angle[i] < angle[i - 1]) angle[i] += 2 * M_PI;
+      }
+      return first;
+    };
+    std::vector<double> ua, ub;
+    const int i0 = start(pa, ua), j0 = start(pb, ub);
     const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
-    int i0 = 0, j0 = 0;
-    double best = 1e300;
-    for (int i = 0; i < na; ++i) {
-      for (int j = 0; j < nb; ++j) {
-        const double d = (P[a[i]] - P[b[j]]).squaredNorm();
-        if (d < best) {
-          best = d;
-          i0 = i;
-          j0 = j;
+    auto PA = [&](int k) { return pa[(i0 + k) % na]; };
+    auto PB = [&](int k) { return pb[(j0 + k) % nb]; };
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+      return (p - o).x() * (q - o).y() - (p - o).y() * (q - o).x();
+    };
+    auto valid = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& y, const Eigen::Vector2d& z,
+                     const Eigen::Vector2d& other) {
+      if (cross(x, y, z) <= 0) return false;
+      const bool inside =
+          cross(x, y, other) > 0 && cross(y, z, other) > 0 && cross(z, x, other) > 0;
+      return !inside;
+    };
+    int i = 0, j = 0;
+    while (i < na || j < nb) {
+      bool advanceA;
+      if (j >= nb) {
+        advanceA = true;
+      } else if (i >= na) {
+        advanceA = false;
+      } else {
+        const bool okA = valid(PA(i), PA(i + 1), PB(j), PB(j + 1));
+        const bool okB = valid(PA(i), PB(j + 1), PB(j), PA(i + 1));
+        if (okA && okB) {
+          advanceA = (PA(i + 1) - PB(j)).squaredNorm() <= (PA(i) - PB(j + 1)).squaredNorm();
+        } else if (okA != okB) {
+          advanceA = okA;
+        } else {
+          advanceA = ua[i + 1] <= ub[j + 1];
         }
       }
-    }
-    int i = 0, j = 0;
-    auto A = [&](int k) { return a[(i0 + k) % na]; };
-    auto B = [&](int k) { return b[(j0 + k) % nb]; };
-    while (i < na || j < nb) {
-      const bool advanceA = j >= nb || (i < na && (P[A(i + 1)] - P[B(j)]).squaredNorm() <=
-                                                      (P[A(i)] - P[B(j + 1)]).squaredNorm());
       if (advanceA) {
-        out_.mesh.triangles.push_back({A(i), A(i + 1), B(j)});
+        out_.mesh.triangles.push_back({a[(i0 + i) % na], a[(i0 + i + 1) % na], b[(j0 + j) % nb]});
         ++i;
       } else {
-        out_.mesh.triangles.push_back({A(i), B(j + 1), B(j)});
+        out_.mesh.triangles.push_back({a[(i0 + i) % na], b[(j0 + j + 1) % nb], b[(j0 + j) % nb]});
         ++j;
       }
     }
@@ -257,6 +311,7 @@ class Builder {
             addVertex(x.position, nrm, {t, s}, t < 0.5 ? parentSeg : childSeg, j.childChain));
       }
     }
+    const size_t from = out_.mesh.triangles.size();
     for (int r = 0; r < R; ++r) {
       for (int i = 0; i < K; ++i) {
         const int i1 = (i + 1) % K;
@@ -265,6 +320,7 @@ class Builder {
         out_.mesh.triangles.push_back({a0, b1, b0});
       }
     }
+    tag(from, static_cast<int>(&j - out_.plan.junctions.data()), 2);
   }
 
   // The control points whose vertices the triangles use: the rest lie in a junction.
@@ -290,7 +346,7 @@ class Builder {
   JoinedSurface out_;
   std::vector<ChainSurface> surfaces_;
   std::vector<TubeGrid> grids_;
-  std::map<ptrdiff_t, std::vector<int>> holeLoops_;
+  std::map<int, std::vector<int>> holeLoops_;
 };
 
 }  // namespace

@@ -103,11 +103,20 @@ struct Fields {
   Eigen::Vector3d p, c, tp, tc;
 };
 
+// The end tangents: each tube's direction across its seam, as long as the chord runs that way
+// (so a sleeve whose chord runs back against a tangent turns early instead of looping), and
+// never shorter than a tenth of the chord.
+Fields fields(const PortPoint& a, const PortPoint& b, double scale) {
+  const Eigen::Vector3d d = b.position - a.position, ta = across(a), tb = across(b);
+  const double chord = d.norm();
+  const double la = scale * std::max(0.1 * chord, d.dot(ta));
+  const double lb = scale * std::max(0.1 * chord, d.dot(tb));
+  return {a.position, b.position, la * ta, lb * tb};
+}
+
 Fields fieldsAt(const SleeveSurfaces& k, double s, double scale) {
-  const PortPoint a = portAt(*k.parent, k.junction->port, s);
-  const PortPoint b = ringAt(*k.child, k.junction->ring, s);
-  const double gap = scale * (b.position - a.position).norm();
-  return {a.position, b.position, gap * across(a), gap * across(b)};
+  return fields(portAt(*k.parent, k.junction->port, s), ringAt(*k.child, k.junction->ring, s),
+                scale);
 }
 
 }  // namespace
@@ -115,8 +124,8 @@ Fields fieldsAt(const SleeveSurfaces& k, double s, double scale) {
 PatchSample sleeveAt(const SleeveSurfaces& k, double s, double t, double scale) {
   const PortPoint a = portAt(*k.parent, k.junction->port, s);
   const PortPoint b = ringAt(*k.child, k.junction->ring, s);
-  const double gap = scale * (b.position - a.position).norm();
-  const Eigen::Vector3d tp = gap * across(a), tc = gap * across(b);
+  const Fields f = fields(a, b, scale);
+  const Eigen::Vector3d &tp = f.tp, &tc = f.tc;
   // The tangent fields' s-derivatives, by central differences of the analytic fields.
   const double h = 1e-5;
   const Fields f1 = fieldsAt(k, s + h, scale), f0 = fieldsAt(k, s - h, scale);
@@ -212,6 +221,22 @@ struct Candidate {
   Eigen::Vector2d nearest;
 };
 
+// The centre of a chain's ring and its mean radius, in world coordinates.
+void ringCentre(const Body& body, const std::vector<Eigen::Isometry3d>& world, const Chain& ch,
+                int r, Eigen::Vector3d& centre, double& radius) {
+  const auto& ref = ch.rings[r];
+  const Ring& ring = body.segment(ref.segment).rings[ref.ring];
+  const double n = static_cast<double>(ring.points.size());
+  centre.setZero();
+  for (size_t j = 0; j < ring.points.size(); ++j) {
+    centre += world[ref.segment] * ring.point(static_cast<int>(j)) / n;
+  }
+  radius = 0;
+  for (size_t j = 0; j < ring.points.size(); ++j) {
+    radius += (world[ref.segment] * ring.point(static_cast<int>(j)) - centre).norm() / n;
+  }
+}
+
 // The phase that pairs the port's loop with the child's ring with the least twist.
 double bestPhase(const joined::SleeveSurfaces& k, JunctionPort port, int columns, int steps,
                  double period) {
@@ -284,16 +309,7 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
                               "': no ring outside its parent's tube");
       continue;
     }
-    const auto& ref = ch.rings[k.ring];
-    const Ring& ring = body.segment(ref.segment).rings[ref.ring];
-    k.centre.setZero();
-    for (size_t j = 0; j < ring.points.size(); ++j) {
-      k.centre += world[ref.segment] * ring.point(static_cast<int>(j)) / ring.points.size();
-    }
-    for (size_t j = 0; j < ring.points.size(); ++j) {
-      k.radius += (world[ref.segment] * ring.point(static_cast<int>(j)) - k.centre).norm() /
-                  ring.points.size();
-    }
+    ringCentre(body, world, ch, k.ring, k.centre, k.radius);
     k.nearest = nearestOnTube(surfaces[p], k.centre, 0, surfaces[p].rings() - 1);
     candidates.push_back(k);
     plan.firstRing[c] = k.ring;
@@ -301,6 +317,7 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
 
   // A child that leaves through a capped end of its parent, alone, takes that end; the rest
   // leave through holes.
+  std::vector<size_t> candidateOf;  // per junction
   for (const Candidate& k : candidates) {
     const ChainSurface& ps = surfaces[k.parent];
     const int m = ps.rings();
@@ -330,30 +347,42 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
       plan.firstRing[k.parent] = 1;
     } else {
       j.port.kind = JunctionPort::Hole;
-      j.port.u0 = k.nearest.x();
-      j.port.v0 = k.nearest.y();
-      const PatchSample x = ps.at(j.port.u0, j.port.v0);
-      const double r = k.radius * (1 + options.fillet);
-      j.port.ru = r / std::max(x.du.norm(), 1e-9);
-      j.port.rv = std::min(r / std::max(x.dv.norm(), 1e-9), 0.4 * ps.points());
     }
     plan.junctions.push_back(j);
+    candidateOf.push_back(&k - candidates.data());
   }
 
-  // Holes stay clear of the parent's cuts and poles and of each other.
-  const double margin = 2.0 / (options.samples - 1) + 0.05;
-  for (Junction& j : plan.junctions) {
-    if (j.port.kind != JunctionPort::Hole) continue;
+  // A hole around where the ring's centre is nearest the parent, as wide as the ring and the
+  // fillet, clear of the parent's cuts and poles, within the room the other holes leave.
+  // The mesher removes the cells a hole grown by 2 % touches; the cells next to a cut or a
+  // pole stay.
+  const double margin = 1.0 / (options.samples - 1) + 0.03, grow = 1.02;
+  std::vector<Eigen::Vector2d> cap(plan.junctions.size(), Eigen::Vector2d(1e9, 1e9));
+  auto sizeHole = [&](Junction& j, size_t index, const Eigen::Vector2d& nearest, double radius) {
+    const ChainSurface& ps = surfaces[j.parentChain];
+    j.port.u0 = nearest.x();
+    j.port.v0 = nearest.y();
+    const PatchSample x = ps.at(j.port.u0, j.port.v0);
+    const double r = radius * (1 + options.fillet);
     const double lo = plan.firstRing[j.parentChain] + margin;
     const double hi = plan.lastRing[j.parentChain] - margin;
-    if (hi - lo < 0.2) {
+    if (hi - lo < 0.2) return false;
+    const Eigen::Vector2d& c = cap[index];
+    j.port.ru = std::min({r / std::max(x.du.norm(), 1e-9), (hi - lo) / (2 * grow), c.x()});
+    j.port.rv = std::min({r / std::max(x.dv.norm(), 1e-9), 0.4 * ps.points(), c.y()});
+    j.port.u0 = std::clamp(j.port.u0, lo + grow * j.port.ru, hi - grow * j.port.ru);
+    return true;
+  };
+  for (size_t i = 0; i < plan.junctions.size(); ++i) {
+    Junction& j = plan.junctions[i];
+    if (j.port.kind != JunctionPort::Hole) continue;
+    const Candidate& k = candidates[candidateOf[i]];
+    if (!sizeHole(j, i, k.nearest, k.radius)) {
       plan.problems.push_back("no room for a hole in the parent of chain " +
                               std::to_string(j.childChain));
-      continue;
     }
-    j.port.ru = std::min(j.port.ru, (hi - lo) / 2);
-    j.port.u0 = std::clamp(j.port.u0, lo + j.port.ru, hi - j.port.ru);
   }
+
   for (Junction& a : plan.junctions) {
     for (Junction& b : plan.junctions) {
       if (&a >= &b || a.port.kind != JunctionPort::Hole || b.port.kind != JunctionPort::Hole ||
@@ -366,14 +395,19 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
       const double du = std::abs(a.port.u0 - b.port.u0);
       // Shrink both across the direction that separates them until they leave a gap.
       const double gap = 2.0 / (options.samples - 1);
+      const size_t ia = &a - plan.junctions.data(), ib = &b - plan.junctions.data();
       if (dv >= du) {
         const double room = (dv - gap) / 2;
         a.port.rv = std::min(a.port.rv, room);
         b.port.rv = std::min(b.port.rv, room);
+        cap[ia].y() = std::min(cap[ia].y(), room);
+        cap[ib].y() = std::min(cap[ib].y(), room);
       } else {
         const double room = (du - gap) / 2;
         a.port.ru = std::min(a.port.ru, room);
         b.port.ru = std::min(b.port.ru, room);
+        cap[ia].x() = std::min(cap[ia].x(), room);
+        cap[ib].x() = std::min(cap[ib].x(), room);
       }
     }
   }
@@ -381,11 +415,9 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
   for (Junction& j : plan.junctions) {
     joined::SleeveSurfaces k{&surfaces[j.parentChain], &surfaces[j.childChain], &j};
     const int columns = surfaces[j.childChain].points() * (options.samples - 1);
-    if (j.port.kind == JunctionPort::Hole) {
-      j.port.phase = bestPhase(k, j.port, columns, 72, 2 * M_PI);
-    } else {
-      j.port.phase = bestPhase(k, j.port, columns, columns, surfaces[j.parentChain].points());
-    }
+    j.port.phase = j.port.kind == JunctionPort::Hole
+                       ? bestPhase(k, j.port, columns, 72, 2 * M_PI)
+                       : bestPhase(k, j.port, columns, columns, surfaces[j.parentChain].points());
   }
   return plan;
 }

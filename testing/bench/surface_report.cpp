@@ -100,6 +100,37 @@ int main(int argc, char** argv) {
         SurfaceCheckOptions co;
         if (!only.empty()) co.pairsKept = 1u << 30;
         row.report = checkJoinedSurface(body, j, co);
+        if (!only.empty()) {
+          // Which parts the crossing triangles belong to: tube, hole border or sleeve.
+          std::map<std::string, int> parts;
+          const char* kinds[] = {"tube", "border", "sleeve"};
+          auto part = [&](int t) {
+            const int k = j.triangleKind[t], jn = j.triangleJunction[t];
+            const std::string seg = body.segment(j.mesh.segment[j.mesh.triangles[t][0]]).name;
+            return std::string(kinds[k]) +
+                   (jn >= 0 ? "(" +
+                                  body.segment(j.plan.chains[j.plan.junctions[jn].childChain]
+                                                   .segments.front())
+                                      .name +
+                                  ")"
+                            : "") +
+                   ":" + seg;
+          };
+          for (const IntersectingPair& p : row.report.pairs) {
+            const std::string a = part(p.a), b = part(p.b);
+            if (getenv("SHOWPAIRS") && (j.triangleKind[p.a] == 1 || j.triangleKind[p.b] == 1)) {
+              for (int t : {p.a, p.b}) {
+                std::printf("    %s:", part(t).c_str());
+                for (int v : j.mesh.triangles[t]) {
+                  std::printf(" (%.3f %.3f)", j.mesh.uv[v].x(), j.mesh.uv[v].y());
+                }
+                std::printf("\n");
+              }
+            }
+            ++parts[std::min(a, b) + " x " + std::max(a, b)];
+          }
+          for (const auto& [k, v] : parts) std::printf("  %s: %d\n", k.c_str(), v);
+        }
         for (const std::string& p : j.plan.problems) row.worst += "not joined: " + p + "; ";
       } else {
         row.report = checkSurface(body, tess.build(body));

@@ -86,6 +86,10 @@ struct JoinedSurface {
   /// a part a junction replaced (0).
   std::vector<std::vector<char>> keptPoints;
   int patches = 0;  ///< tube patches with a part on the surface, plus one per sleeve span
+  /// Per triangle: -1 on a tube, else the junction whose hole border or sleeve it belongs to.
+  std::vector<int> triangleJunction;
+  /// Per triangle: 0 tube, 1 between a hole's border and its loop, 2 sleeve.
+  std::vector<char> triangleKind;
 };
 
 /// The figure in its present posture as one mesh (one closed surface when plan.problems is
