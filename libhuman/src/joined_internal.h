@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "human/joined_surface.h"
@@ -30,13 +31,38 @@ struct SleeveSurfaces {
 /// ring, with end tangents in each tube's tangent plane, across its seam. dv is d/ds, du d/dt.
 PatchSample sleeveAt(const SleeveSurfaces& k, double s, double t, double scale);
 
-/// A whole tube (no cuts) as a coarse closed triangle mesh, for inside tests.
-struct TubeMesh {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<int, 3>> triangles;
+/// Where the Tessellator puts each chain's vertices: chain after chain, row after row along
+/// the chain (T rows a band), n T columns a row, a pole row one vertex.
+class TubeLayout {
+ public:
+  TubeLayout(const Body& body, const std::vector<Chain>& chains, int samples);
+  int T;
+  int vertex(int chain, int row, int col) const;
+  std::pair<int, int> range(int chain) const { return {c_[chain].base, c_[chain].end}; }
+  int cols(int chain) const { return c_[chain].cols; }
+  int rows(int chain) const { return c_[chain].rows; }
+  bool poleRow(int chain, int row) const { return poleRow(c_[chain], row); }
+
+ private:
+  struct C {
+    int base = 0, end = 0, rows = 0, cols = 0;
+    bool closedStart = false, closedEnd = false;
+    std::vector<int> rowStart;
+  };
+  bool poleRow(const C& c, int row) const;
+  std::vector<C> c_;
 };
-TubeMesh coarseTube(const ChainSurface& s, int samples);
-/// Whether q lies inside a closed mesh (ray parity).
-bool inside(const TubeMesh& mesh, const Eigen::Vector3d& q);
+
+/// The planner, on the tubes already tessellated (Tessellator's layout, `options.samples`).
+JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
+              const JoinOptions& options, const Mesh& tubes);
+
+/// A sleeve's boundary data at one s: both curves, both end tangents, and their s-derivatives.
+struct SleeveColumn {
+  Eigen::Vector3d p, c, tp, tc, dp, dc, dtp, dtc;
+};
+SleeveColumn sleeveColumn(const SleeveSurfaces& k, double s, double scale);
+/// The sleeve's point of a column at t, with d/ds in dv and d/dt in du.
+PatchSample sleevePoint(const SleeveColumn& col, double t);
 
 }  // namespace human::joined

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include "human/compare.h"
 #include "human/joined_surface.h"
 #include "human/surface_checks.h"
+#include "human/tessellate.h"
 #include "joined_internal.h"
 
 namespace human {
@@ -18,12 +20,9 @@ struct TubeGrid {
   int chain = 0, T = 0, n = 0, cols = 0;
   int rowBegin = 0, rowEnd = 0;  // kept rows [rowBegin, rowEnd]
   bool poleBegin = false, poleEnd = false;
-  std::vector<int> rowStart;  // first vertex of each kept row
+  const joined::TubeLayout* layout = nullptr;
   std::vector<char> removed;  // per cell (row - rowBegin) * cols + col
-  int vertex(int row, int col) const {
-    const bool pole = (row == rowBegin && poleBegin) || (row == rowEnd && poleEnd);
-    return rowStart[row - rowBegin] + (pole ? 0 : ((col % cols) + cols) % cols);
-  }
+  int vertex(int row, int col) const { return layout->vertex(chain, row, col); }
   char& cell(int row, int col) {
     return removed[static_cast<size_t>(row - rowBegin) * cols + ((col % cols) + cols) % cols];
   }
@@ -31,12 +30,23 @@ struct TubeGrid {
 
 class Builder {
  public:
-  Builder(const Body& body, const JoinOptions& o) : body_(body), o_(o) {}
+  Builder(const Body& body, const Mesh& tubes, const JoinOptions& o, JoinedSurface& out)
+      : body_(body), tubes_(tubes), o_(o), out_(out) {}
 
-  JoinedSurface build() {
+  void build() {
+    out_.keptPoints.clear();
+    out_.triangleJunction.clear();
+    out_.triangleKind.clear();
+    out_.patches = 0;
     world_ = body_.worldTransforms();
-    out_.plan = planJunctions(body_, world_, o_);
+    const std::vector<Chain> chains = body_.chains();
+    layout_ = std::make_unique<joined::TubeLayout>(body_, chains, o_.samples);
+    out_.plan = joined::plan(body_, world_, o_, tubes_);
     const JoinPlan& plan = out_.plan;
+    // Every tube vertex as the Tessellator made it; the triangles are made again.
+    out_.mesh = tubes_;
+    out_.mesh.triangles.clear();
+    out_.mesh.triangles.reserve(tubes_.triangles.size() + tubes_.triangles.size() / 4);
     for (const Chain& c : plan.chains) surfaces_.emplace_back(body_, c, world_);
     for (size_t c = 0; c < plan.chains.size(); ++c) grid(static_cast<int>(c));
     for (const Junction& j : plan.junctions) {
@@ -46,7 +56,7 @@ class Builder {
     tag(out_.triangleJunction.size(), -1, 0);
     for (const Junction& j : plan.junctions) sleeve(j);
     keptPoints();
-    return std::move(out_);
+    compact();
   }
 
  private:
@@ -75,36 +85,40 @@ class Builder {
     const ChainSurface& s = surfaces_[c];
     TubeGrid g;
     g.chain = c;
+    g.layout = layout_.get();
     g.T = o_.samples - 1;
     g.n = s.points();
     g.cols = g.n * g.T;
     g.rowBegin = out_.plan.firstRing[c] * g.T;
     g.rowEnd = out_.plan.lastRing[c] * g.T;
-    g.poleBegin = g.rowBegin == 0 && s.closedStart();
-    g.poleEnd = g.rowEnd == (s.rings() - 1) * g.T && s.closedEnd();
-    for (int r = g.rowBegin; r <= g.rowEnd; ++r) {
-      const double u = static_cast<double>(r) / g.T;
-      const bool pole = (r == g.rowBegin && g.poleBegin) || (r == g.rowEnd && g.poleEnd);
-      g.rowStart.push_back(static_cast<int>(out_.mesh.positions.size()));
-      const int segment = s.segmentAt(u);
-      if (pole) {
-        // The pole's normal: the mean of the normals just off it.
-        const double uu = u + (r == g.rowBegin ? 1e-4 : -1e-4);
-        Eigen::Vector3d nsum = Eigen::Vector3d::Zero();
-        for (int k = 0; k < g.cols; ++k) {
-          nsum += s.normal(s.at(uu, static_cast<double>(k) / g.T));
-        }
-        addVertex(s.at(u, 0).position, nsum.normalized(), {u, 0}, segment, c);
-        continue;
-      }
-      for (int k = 0; k < g.cols; ++k) {
-        const double v = static_cast<double>(k) / g.T;
-        const PatchSample x = s.at(u, v);
-        addVertex(x.position, s.normal(x), {u, v}, segment, c);
-      }
-    }
+    g.poleBegin = layout_->poleRow(c, g.rowBegin);
+    g.poleEnd = layout_->poleRow(c, g.rowEnd);
     g.removed.assign(static_cast<size_t>(g.rowEnd - g.rowBegin) * g.cols, 0);
     grids_.push_back(std::move(g));
+  }
+
+  // Drops the vertices no triangle uses (the tubes' parts inside the junctions).
+  void compact() {
+    Mesh& m = out_.mesh;
+    std::vector<int> to(m.positions.size(), -1);
+    for (const auto& t : m.triangles) to[t[0]] = to[t[1]] = to[t[2]] = 0;
+    int n = 0;
+    for (size_t v = 0; v < to.size(); ++v) {
+      if (to[v] < 0) continue;
+      to[v] = n;
+      m.positions[n] = m.positions[v];
+      m.normals[n] = m.normals[v];
+      m.uv[n] = m.uv[v];
+      m.segment[n] = m.segment[v];
+      m.chainOfVertex[n] = m.chainOfVertex[v];
+      ++n;
+    }
+    m.positions.resize(n);
+    m.normals.resize(n);
+    m.uv.resize(n);
+    m.segment.resize(n);
+    m.chainOfVertex.resize(n);
+    for (auto& t : m.triangles) t = {to[t[0]], to[t[1]], to[t[2]]};
   }
 
   // Removes the cells a hole touches, keeps the removed set convex along rows and columns, and
@@ -194,69 +208,73 @@ class Builder {
   }
 
   // Triangles between two loops about the origin of the plane they are given in, both
-  // counter-clockwise, the outer one (a) first. Both start at their smallest angle; each step
-  // adds the triangle on the next vertex of one loop: the one that is counter-clockwise and
-  // holds no other vertex of the step, the shorter new diagonal when both are, else the one
-  // whose next vertex comes first by angle.
+  // counter-clockwise, the outer one (a) first: the ring between them, cut open by a bridge
+  // from the outer loop's vertex nearest the inner one to the inner vertex nearest to it in
+  // angle, is one simple polygon, triangulated by clipping ears. No triangle overlaps another
+  // in that plane, whatever the shapes of the loops.
   void zip(const std::vector<int>& a, const std::vector<Eigen::Vector2d>& pa,
            const std::vector<int>& b, const std::vector<Eigen::Vector2d>& pb) {
-    auto start = [](const std::vector<Eigen::Vector2d>& p, std::vector<double>& angle) {
-      const int n = static_cast<int>(p.size());
-      int first = 0;
-      std::vector<double> raw(n);
-      for (int i = 0; i < n; ++i) {
-        raw[i] = std::atan2(p[i].y(), p[i].x());
-        if (raw[i] < 0) raw[i] += 2 * M_PI;
-        if (raw[i] < raw[first]) first = i;
-      }
-      angle.resize(n + 1);
-      for (int i = 0; i <= n; ++i) {
-        angle[i] = raw[(first + i) % n];
-        while (i > 0 && angle[i] < angle[i - 1]) angle[i] += 2 * M_PI;
-      }
-      return first;
-    };
-    std::vector<double> ua, ub;
-    const int i0 = start(pa, ua), j0 = start(pb, ub);
     const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
-    auto PA = [&](int k) { return pa[(i0 + k) % na]; };
-    auto PB = [&](int k) { return pb[(j0 + k) % nb]; };
+    int ia = 0;
+    for (int i = 1; i < na; ++i) {
+      if (pa[i].norm() < pa[ia].norm()) ia = i;
+    }
+    const double angle = std::atan2(pa[ia].y(), pa[ia].x());
+    int ib = 0;
+    double best = 1e300;
+    for (int i = 0; i < nb; ++i) {
+      const double d = std::abs(std::remainder(std::atan2(pb[i].y(), pb[i].x()) - angle, 2 * M_PI));
+      if (d < best) {
+        best = d;
+        ib = i;
+      }
+    }
+    // The polygon: around the outer loop from the bridge, across, around the inner loop the
+    // other way, and back across.
+    std::vector<int> id;
+    std::vector<Eigen::Vector2d> at;
+    for (int k = 0; k <= na; ++k) {
+      id.push_back(a[(ia + k) % na]);
+      at.push_back(pa[(ia + k) % na]);
+    }
+    for (int k = 0; k <= nb; ++k) {
+      id.push_back(b[((ib - k) % nb + nb) % nb]);
+      at.push_back(pb[((ib - k) % nb + nb) % nb]);
+    }
     auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
       return (p - o).x() * (q - o).y() - (p - o).y() * (q - o).x();
     };
-    auto valid = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& y, const Eigen::Vector2d& z,
-                     const Eigen::Vector2d& other) {
-      if (cross(x, y, z) <= 0) return false;
-      const bool inside =
-          cross(x, y, other) > 0 && cross(y, z, other) > 0 && cross(z, x, other) > 0;
-      return !inside;
-    };
-    int i = 0, j = 0;
-    while (i < na || j < nb) {
-      bool advanceA;
-      if (j >= nb) {
-        advanceA = true;
-      } else if (i >= na) {
-        advanceA = false;
-      } else {
-        const bool okA = valid(PA(i), PA(i + 1), PB(j), PB(j + 1));
-        const bool okB = valid(PA(i), PB(j + 1), PB(j), PA(i + 1));
-        if (okA && okB) {
-          advanceA = (PA(i + 1) - PB(j)).squaredNorm() <= (PA(i) - PB(j + 1)).squaredNorm();
-        } else if (okA != okB) {
-          advanceA = okA;
-        } else {
-          advanceA = ua[i + 1] <= ub[j + 1];
+    std::vector<int> left(id.size());
+    for (size_t k = 0; k < left.size(); ++k) left[k] = static_cast<int>(k);
+    int from = 0;
+    while (left.size() > 3) {
+      const int n = static_cast<int>(left.size());
+      int ear = -1;
+      for (int step = 0; step < n && ear < 0; ++step) {
+        const int k = (from + step) % n;  // from where the last ear was clipped
+        const int p = left[(k + n - 1) % n], c = left[k], q = left[(k + 1) % n];
+        const double area = cross(at[p], at[c], at[q]);
+        if (area <= 0) continue;
+        bool empty = true;
+        for (int o : left) {
+          if (o == p || o == c || o == q || id[o] == id[p] || id[o] == id[c] || id[o] == id[q]) {
+            continue;
+          }
+          if (cross(at[p], at[c], at[o]) >= 0 && cross(at[c], at[q], at[o]) >= 0 &&
+              cross(at[q], at[p], at[o]) >= 0) {
+            empty = false;
+            break;
+          }
         }
+        if (empty) ear = k;
       }
-      if (advanceA) {
-        out_.mesh.triangles.push_back({a[(i0 + i) % na], a[(i0 + i + 1) % na], b[(j0 + j) % nb]});
-        ++i;
-      } else {
-        out_.mesh.triangles.push_back({a[(i0 + i) % na], b[(j0 + j + 1) % nb], b[(j0 + j) % nb]});
-        ++j;
-      }
+      if (ear < 0) throw std::logic_error("a hole's border cannot be triangulated");
+      const int p = left[(ear + n - 1) % n], c = left[ear], q = left[(ear + 1) % n];
+      out_.mesh.triangles.push_back({id[p], id[c], id[q]});
+      left.erase(left.begin() + ear);
+      from = ear > 0 ? ear - 1 : 0;
     }
+    out_.mesh.triangles.push_back({id[left[0]], id[left[1]], id[left[2]]});
   }
 
   void tubeTriangles(TubeGrid& g) {
@@ -269,15 +287,19 @@ class Builder {
         out_.patches += any;
       }
     }
+    auto& tris = out_.mesh.triangles;
     for (int r = g.rowBegin; r < g.rowEnd; ++r) {
       const bool poleA = r == g.rowBegin && g.poleBegin;
       const bool poleB = r + 1 == g.rowEnd && g.poleEnd;
+      const int a = g.vertex(r, 0), b = g.vertex(r + 1, 0);
+      const char* removed = &g.cell(r, 0);
       for (int k = 0; k < g.cols; ++k) {
-        if (g.cell(r, k)) continue;
-        const int a0 = g.vertex(r, k), a1 = g.vertex(r, k + 1);
-        const int b0 = g.vertex(r + 1, k), b1 = g.vertex(r + 1, k + 1);
-        if (!poleA) out_.mesh.triangles.push_back({a0, a1, b1});
-        if (!poleB) out_.mesh.triangles.push_back({a0, b1, b0});
+        if (removed[k]) continue;
+        const int k1 = k + 1 == g.cols ? 0 : k + 1;
+        const int a0 = poleA ? a : a + k, a1 = poleA ? a : a + k1;
+        const int b0 = poleB ? b : b + k, b1 = poleB ? b : b + k1;
+        if (!poleA) tris.push_back({a0, a1, b1});
+        if (!poleB) tris.push_back({a0, b1, b0});
       }
     }
   }
@@ -301,14 +323,17 @@ class Builder {
     const int parentSeg =
         k.parent->segmentAt(j.port.kind == JunctionPort::Hole ? j.port.u0 : j.port.u);
     const int childSeg = k.child->segmentAt(j.ring);
+    std::vector<joined::SleeveColumn> columns;
+    for (int i = 0; i < K; ++i) {
+      columns.push_back(joined::sleeveColumn(k, static_cast<double>(i) / K, o_.tangentScale));
+    }
     for (int r = 1; r < R; ++r) {
       const double t = static_cast<double>(r) / R;
       for (int i = 0; i < K; ++i) {
-        const double s = static_cast<double>(i) / K;
-        const PatchSample x = joined::sleeveAt(k, s, t, o_.tangentScale);
+        const PatchSample x = joined::sleevePoint(columns[i], t);
         const Eigen::Vector3d nrm = x.dv.cross(x.du).normalized();
-        rows[r].push_back(
-            addVertex(x.position, nrm, {t, s}, t < 0.5 ? parentSeg : childSeg, j.childChain));
+        rows[r].push_back(addVertex(x.position, nrm, {t, static_cast<double>(i) / K},
+                                    t < 0.5 ? parentSeg : childSeg, j.childChain));
       }
     }
     const size_t from = out_.mesh.triangles.size();
@@ -341,9 +366,11 @@ class Builder {
   }
 
   const Body& body_;
+  const Mesh& tubes_;
   JoinOptions o_;
+  std::unique_ptr<joined::TubeLayout> layout_;
   std::vector<Eigen::Isometry3d> world_;
-  JoinedSurface out_;
+  JoinedSurface& out_;
   std::vector<ChainSurface> surfaces_;
   std::vector<TubeGrid> grids_;
   std::map<int, std::vector<int>> holeLoops_;
@@ -351,9 +378,20 @@ class Builder {
 
 }  // namespace
 
+JoinedTessellator::JoinedTessellator(const JoinOptions& options)
+    : options_(options), tubes_(std::make_unique<Tessellator>(options.samples)) {}
+
+JoinedTessellator::~JoinedTessellator() = default;
+
+const JoinedSurface& JoinedTessellator::build(const Body& body) {
+  const Mesh& tubes = tubes_->update(body);  // validates the body
+  Builder(body, tubes, options_, surface_).build();
+  return surface_;
+}
+
 JoinedSurface joinedSurface(const Body& body, const JoinOptions& options) {
-  body.validate();
-  return Builder(body, options).build();
+  JoinedTessellator t(options);
+  return t.build(body);
 }
 
 double junctionSeamJumpDeg(const Body& body, const JoinPlan& plan, int samples,

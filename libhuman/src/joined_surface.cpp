@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "geometry_util.h"
 #include "human/tessellate.h"
 #include "joined_internal.h"
 
@@ -121,97 +122,121 @@ Fields fieldsAt(const SleeveSurfaces& k, double s, double scale) {
 
 }  // namespace
 
-PatchSample sleeveAt(const SleeveSurfaces& k, double s, double t, double scale) {
+SleeveColumn sleeveColumn(const SleeveSurfaces& k, double s, double scale) {
   const PortPoint a = portAt(*k.parent, k.junction->port, s);
   const PortPoint b = ringAt(*k.child, k.junction->ring, s);
   const Fields f = fields(a, b, scale);
-  const Eigen::Vector3d &tp = f.tp, &tc = f.tc;
   // The tangent fields' s-derivatives, by central differences of the analytic fields.
   const double h = 1e-5;
   const Fields f1 = fieldsAt(k, s + h, scale), f0 = fieldsAt(k, s - h, scale);
-  const Eigen::Vector3d dtp = (f1.tp - f0.tp) / (2 * h), dtc = (f1.tc - f0.tc) / (2 * h);
+  return {a.position,
+          b.position,
+          f.tp,
+          f.tc,
+          a.tangent,
+          b.tangent,
+          (f1.tp - f0.tp) / (2 * h),
+          (f1.tc - f0.tc) / (2 * h)};
+}
+
+PatchSample sleevePoint(const SleeveColumn& c, double t) {
   const double t2 = t * t, t3 = t2 * t;
   const double h00 = 2 * t3 - 3 * t2 + 1, h01 = -2 * t3 + 3 * t2, h10 = t3 - 2 * t2 + t,
                h11 = t3 - t2;
   const double d00 = 6 * t2 - 6 * t, d01 = -6 * t2 + 6 * t, d10 = 3 * t2 - 4 * t + 1,
                d11 = 3 * t2 - 2 * t;
   PatchSample out;
-  out.position = h00 * a.position + h01 * b.position + h10 * tp + h11 * tc;
-  out.dv = h00 * a.tangent + h01 * b.tangent + h10 * dtp + h11 * dtc;  // around (s)
-  out.du = d00 * a.position + d01 * b.position + d10 * tp + d11 * tc;  // across (t)
+  out.position = h00 * c.p + h01 * c.c + h10 * c.tp + h11 * c.tc;
+  out.dv = h00 * c.dp + h01 * c.dc + h10 * c.dtp + h11 * c.dtc;  // around (s)
+  out.du = d00 * c.p + d01 * c.c + d10 * c.tp + d11 * c.tc;      // across (t)
   return out;
 }
 
-TubeMesh coarseTube(const ChainSurface& s, int samples) {
-  TubeMesh t;
-  const int T = samples - 1, m = s.rings(), n = s.points();
-  const int rows = (m - 1) * T + 1, cols = n * T;
-  for (int r = 0; r < rows; ++r) {
-    for (int k = 0; k < cols; ++k) {
-      t.points.push_back(s.at(static_cast<double>(r) / T, static_cast<double>(k) / T).position);
-    }
-  }
-  for (int r = 0; r + 1 < rows; ++r) {
-    for (int k = 0; k < cols; ++k) {
-      const int k1 = (k + 1) % cols;
-      const int a0 = r * cols + k, a1 = r * cols + k1, b0 = (r + 1) * cols + k,
-                b1 = (r + 1) * cols + k1;
-      t.triangles.push_back({a0, a1, b1});
-      t.triangles.push_back({a0, b1, b0});
-    }
-  }
-  return t;
+PatchSample sleeveAt(const SleeveSurfaces& k, double s, double t, double scale) {
+  return sleevePoint(sleeveColumn(k, s, scale), t);
 }
 
-bool inside(const TubeMesh& mesh, const Eigen::Vector3d& q) {
-  // Parity of the crossings of a ray in a direction no triangle of a tube is likely to hold.
-  const Eigen::Vector3d d = Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized();
-  int crossings = 0;
-  for (const auto& tri : mesh.triangles) {
-    const Eigen::Vector3d &a = mesh.points[tri[0]], &b = mesh.points[tri[1]],
-                          &c = mesh.points[tri[2]];
-    const Eigen::Vector3d e1 = b - a, e2 = c - a, pv = d.cross(e2);
-    const double det = e1.dot(pv);
-    if (std::abs(det) < 1e-18) continue;
-    const Eigen::Vector3d tv = q - a;
-    const double u = tv.dot(pv) / det;
-    if (u < 0 || u > 1) continue;
-    const Eigen::Vector3d qv = tv.cross(e1);
-    const double v = d.dot(qv) / det;
-    if (v < 0 || u + v > 1) continue;
-    if (e2.dot(qv) / det > 0) ++crossings;
+TubeLayout::TubeLayout(const Body& body, const std::vector<Chain>& chains, int samples)
+    : T(samples - 1) {
+  int vertex = 0;
+  for (const Chain& ch : chains) {
+    C c;
+    const auto& r0 = ch.rings.front();
+    const int m = static_cast<int>(ch.rings.size());
+    c.cols = static_cast<int>(body.segment(r0.segment).rings[r0.ring].points.size()) * T;
+    c.rows = (m - 1) * T + 1;
+    auto pole = [&](const Chain::RingRef& r) {
+      return ringShape(body.segment(r.segment).rings[r.ring]) == RingShape::Pole;
+    };
+    c.closedStart = pole(ch.rings.front());
+    c.closedEnd = pole(ch.rings.back());
+    c.base = vertex;
+    for (int r = 0; r < c.rows; ++r) {
+      c.rowStart.push_back(vertex);
+      vertex += poleRow(c, r) ? 1 : c.cols;
+    }
+    c.end = vertex;
+    c_.push_back(std::move(c));
   }
-  return crossings % 2 == 1;
+}
+
+bool TubeLayout::poleRow(const C& c, int row) const {
+  return (row == 0 && c.closedStart) || (row == c.rows - 1 && c.closedEnd);
+}
+
+int TubeLayout::vertex(int chain, int row, int col) const {
+  const C& c = c_[chain];
+  return c.rowStart[row] + (poleRow(c, row) ? 0 : ((col % c.cols) + c.cols) % c.cols);
 }
 
 }  // namespace joined
 
 namespace {
 
-using joined::inside;
-
-// The domain point of a tube nearest to q: a coarse search, then a finer one around the best.
-Eigen::Vector2d nearestOnTube(const ChainSurface& s, const Eigen::Vector3d& q, double uMin,
-                              double uMax) {
+// The domain point of a tube nearest to q: its nearest tessellation vertex, then a finer
+// search around it.
+Eigen::Vector2d nearestOnTube(const ChainSurface& s, const joined::TubeLayout& layout, int chain,
+                              const Mesh& tubes, const Eigen::Vector3d& q) {
+  const auto [begin, end] = layout.range(chain);
   double best = std::numeric_limits<double>::infinity();
-  Eigen::Vector2d at(uMin, 0);
-  auto scan = [&](double u0, double u1, double du, double v0, double v1, double dv) {
-    for (double u = u0; u <= u1 + 1e-12; u += du) {
-      for (double v = v0; v <= v1 + 1e-12; v += dv) {
-        const double uc = std::clamp(u, uMin, uMax);
-        const double d = (s.at(uc, v).position - q).squaredNorm();
-        if (d < best) {
-          best = d;
-          at = {uc, v};
-        }
+  Eigen::Vector2d at(0, 0);
+  for (int v = begin; v < end; ++v) {
+    const double d = (tubes.positions[v] - q).squaredNorm();
+    if (d < best) {
+      best = d;
+      at = tubes.uv[v];
+    }
+  }
+  const Eigen::Vector2d c = at;
+  const double h = 1.0 / layout.T, uMax = s.rings() - 1;
+  for (int i = -4; i <= 4; ++i) {
+    for (int k = -4; k <= 4; ++k) {
+      const double u = std::clamp(c.x() + i * h / 4, 0.0, uMax), v = c.y() + k * h / 4;
+      const double d = (s.at(u, v).position - q).squaredNorm();
+      if (d < best) {
+        best = d;
+        at = {u, v};
       }
     }
-  };
-  scan(uMin, uMax, 0.1, 0, s.points(), 0.1);
-  const Eigen::Vector2d c = at;
-  scan(c.x() - 0.1, c.x() + 0.1, 0.01, c.y() - 0.1, c.y() + 0.1, 0.01);
+  }
   at.y() = std::fmod(at.y() + s.points(), static_cast<double>(s.points()));
   return at;
+}
+
+// Whether q lies inside a tube: behind the tube's outward normal at its nearest vertex.
+bool insideTube(const joined::TubeLayout& layout, int chain, const Mesh& tubes,
+                const Eigen::Vector3d& q) {
+  const auto [begin, end] = layout.range(chain);
+  double best = std::numeric_limits<double>::infinity();
+  int at = begin;
+  for (int v = begin; v < end; ++v) {
+    const double d = (tubes.positions[v] - q).squaredNorm();
+    if (d < best) {
+      best = d;
+      at = v;
+    }
+  }
+  return (q - tubes.positions[at]).dot(tubes.normals[at]) < 0;
 }
 
 struct Candidate {
@@ -237,38 +262,57 @@ void ringCentre(const Body& body, const std::vector<Eigen::Isometry3d>& world, c
   }
 }
 
-// The phase that pairs the port's loop with the child's ring with the least twist.
+// The phase that pairs the port's loop with the child's ring with the least twist: `steps`
+// phases a period apart / steps, each pairing the child's ring points with the port's loop
+// sampled at the same spacing.
 double bestPhase(const joined::SleeveSurfaces& k, JunctionPort port, int columns, int steps,
                  double period) {
-  std::vector<Eigen::Vector3d> c(columns);
-  Eigen::Vector3d cm = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> c(columns), p(steps);
+  Eigen::Vector3d cm = Eigen::Vector3d::Zero(), pm = Eigen::Vector3d::Zero();
   for (int i = 0; i < columns; ++i) {
     c[i] = joined::ringAt(*k.child, k.junction->ring, static_cast<double>(i) / columns).position;
     cm += c[i] / columns;
   }
-  double best = std::numeric_limits<double>::infinity(), phase = 0;
+  // The loop at `steps` points from phase 0: phase q starts at point q, and the loop's point
+  // for column i is then point q + i * steps / columns.
+  port.phase = 0;
   for (int q = 0; q < steps; ++q) {
-    port.phase = period * q / steps;
-    std::vector<Eigen::Vector3d> p(columns);
-    Eigen::Vector3d pm = Eigen::Vector3d::Zero();
-    for (int i = 0; i < columns; ++i) {
-      p[i] = joined::portAt(*k.parent, port, static_cast<double>(i) / columns).position;
-      pm += p[i] / columns;
-    }
+    p[q] = joined::portAt(*k.parent, port, static_cast<double>(q) / steps).position;
+    pm += p[q] / steps;
+  }
+  const int stride = steps / columns;
+  double best = std::numeric_limits<double>::infinity();
+  int bestQ = 0;
+  for (int q = 0; q < steps; ++q) {
     double e = 0;
-    for (int i = 0; i < columns; ++i) e += ((p[i] - pm) - (c[i] - cm)).squaredNorm();
+    for (int i = 0; i < columns; ++i) {
+      e += ((p[(q + i * stride) % steps] - pm) - (c[i] - cm)).squaredNorm();
+    }
     if (e < best) {
       best = e;
-      phase = port.phase;
+      bestQ = q;
     }
   }
-  return phase;
+  return period * bestQ / steps;
 }
 
 }  // namespace
 
 JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& world,
                        const JoinOptions& options) {
+  Tessellator tess(options.samples);
+  return joined::plan(body, world, options, tess.build(body));
+}
+
+JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& world,
+                       const JoinOptions& options, const Mesh& tubes) {
+  return joined::plan(body, world, options, tubes);
+}
+
+namespace joined {
+
+JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
+              const JoinOptions& options, const Mesh& tubes) {
   JoinPlan plan;
   plan.chains = body.chains();
   const int nc = static_cast<int>(plan.chains.size());
@@ -280,14 +324,13 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
   }
   std::vector<ChainSurface> surfaces;
   for (const Chain& c : plan.chains) surfaces.emplace_back(body, c, world);
-  std::map<int, joined::TubeMesh> coarse;
+  const TubeLayout layout(body, plan.chains, options.samples);
 
   std::vector<Candidate> candidates;
   for (int c = 0; c < nc; ++c) {
     const int parentSeg = body.segment(plan.chains[c].segments.front()).parent;
     if (parentSeg < 0) continue;
     const int p = chainOf[parentSeg];
-    if (!coarse.count(p)) coarse[p] = joined::coarseTube(surfaces[p], 5);
     const Chain& ch = plan.chains[c];
     const int m = static_cast<int>(ch.rings.size());
     Candidate k;
@@ -300,7 +343,7 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
       if (ring.sx == 0 || ring.sy == 0) continue;
       bool out = true;
       for (size_t j = 0; j < ring.points.size() && out; ++j) {
-        out = !inside(coarse[p], world[ref.segment] * ring.point(static_cast<int>(j)));
+        out = !insideTube(layout, p, tubes, world[ref.segment] * ring.point(static_cast<int>(j)));
       }
       if (out) k.ring = r;
     }
@@ -310,7 +353,7 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
       continue;
     }
     ringCentre(body, world, ch, k.ring, k.centre, k.radius);
-    k.nearest = nearestOnTube(surfaces[p], k.centre, 0, surfaces[p].rings() - 1);
+    k.nearest = nearestOnTube(surfaces[p], layout, p, tubes, k.centre);
     candidates.push_back(k);
     plan.firstRing[c] = k.ring;
   }
@@ -416,11 +459,13 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
     joined::SleeveSurfaces k{&surfaces[j.parentChain], &surfaces[j.childChain], &j};
     const int columns = surfaces[j.childChain].points() * (options.samples - 1);
     j.port.phase = j.port.kind == JunctionPort::Hole
-                       ? bestPhase(k, j.port, columns, 72, 2 * M_PI)
+                       ? bestPhase(k, j.port, columns, 2 * columns, 2 * M_PI)
                        : bestPhase(k, j.port, columns, columns, surfaces[j.parentChain].points());
   }
   return plan;
 }
+
+}  // namespace joined
 
 std::string describeJunction(const Body& body, const JoinPlan& plan, const Junction& j) {
   const Chain& child = plan.chains[j.childChain];

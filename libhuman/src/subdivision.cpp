@@ -420,10 +420,16 @@ const Mesh& SubdivisionSurface::build(const Body& body) {
 struct Surfacer::Impl {
   Tessellator cardinal;
   SubdivisionSurface subdivision;
-  JoinedSurface joined;
-  int samples;
+  JoinedTessellator joined;
+  static JoinOptions joinOptions(int n) {
+    JoinOptions o;
+    o.samples = n;
+    return o;
+  }
   Impl(Smoothing s, int n)
-      : cardinal(n), subdivision(n, s == Smoothing::SubdivisionInterpolating), samples(n) {}
+      : cardinal(n),
+        subdivision(n, s == Smoothing::SubdivisionInterpolating),
+        joined(joinOptions(n)) {}
 };
 
 Surfacer::Surfacer(Smoothing smoothing, int samples)
@@ -434,27 +440,22 @@ Surfacer::~Surfacer() = default;
 const Mesh& Surfacer::build(const Body& body) {
   // update() builds in full the first time and whenever the topology changed.
   if (smoothing_ == Smoothing::Cardinal) return impl_->cardinal.update(body);
-  if (smoothing_ == Smoothing::Joined) {
-    JoinOptions o;
-    o.samples = impl_->samples;
-    impl_->joined = joinedSurface(body, o);
-    return impl_->joined.mesh;
-  }
+  if (smoothing_ == Smoothing::Joined) return impl_->joined.build(body).mesh;
   return impl_->subdivision.build(body);
 }
 
 const Mesh& Surfacer::mesh() const {
-  if (smoothing_ == Smoothing::Joined) return impl_->joined.mesh;
+  if (smoothing_ == Smoothing::Joined) return impl_->joined.surface().mesh;
   return smoothing_ == Smoothing::Cardinal ? impl_->cardinal.mesh() : impl_->subdivision.mesh();
 }
 
 const JoinedSurface* Surfacer::joined() const {
-  return smoothing_ == Smoothing::Joined ? &impl_->joined : nullptr;
+  return smoothing_ == Smoothing::Joined ? &impl_->joined.surface() : nullptr;
 }
 
 int Surfacer::patches() const {
   if (smoothing_ == Smoothing::Joined) {
-    return impl_->joined.patches;
+    return impl_->joined.surface().patches;
   }
   return smoothing_ == Smoothing::Cardinal ? impl_->cardinal.stats().patchesTotal
                                            : impl_->subdivision.stats().cageFaces;

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "human/io.h"
+#include "human/joined_surface.h"
 #include "human/shapes.h"
 #include "human/tessellate.h"
 #include "test_models.h"
@@ -36,6 +37,40 @@ void FullTessellation(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(FullTessellation)->Arg(9)->Unit(benchmark::kMicrosecond);
+
+// The one closed surface (human/joined_surface.h): the junctions planned, the tubes cut and
+// joined by sleeves. The tubes' tessellation is kept between iterations, as for a figure that
+// does not move; everything of the junctions is made again.
+void JoinedSurfaceFull(benchmark::State& state) {
+  const Body& b = figure();
+  JoinOptions o;
+  o.samples = static_cast<int>(state.range(0));
+  JoinedTessellator joined(o);
+  size_t vertices = 0;
+  for (auto _ : state) {
+    const JoinedSurface& s = joined.build(b);
+    vertices = s.mesh.positions.size();
+    benchmark::DoNotOptimize(s.mesh.positions.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * vertices));
+  state.counters["vertices"] = static_cast<double>(vertices);
+  state.counters["ns_per_vertex"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * vertices),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(JoinedSurfaceFull)->Arg(9)->Unit(benchmark::kMicrosecond);
+
+// Only the planning of the junctions: where each child is cut and each hole lies.
+void JoinedSurfacePlan(benchmark::State& state) {
+  const Body& b = figure();
+  const auto world = b.worldTransforms();
+  Tessellator tess(9);
+  const Mesh& tubes = tess.build(b);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(planJunctions(b, world, JoinOptions(), tubes).junctions.data());
+  }
+}
+BENCHMARK(JoinedSurfacePlan)->Unit(benchmark::kMicrosecond);
 
 // The same surface, one vertex at a time with the 16-point sums of evaluatePatch: the plain
 // scalar evaluator that the measured reference on this machine describes.
@@ -173,6 +208,11 @@ int main(int argc, char** argv) {
     if (ref != t.end()) {
       std::printf("  full tessellation is %.1fx faster than the per-vertex reference\n",
                   ref->second / full->second);
+    }
+    const auto joined = t.find("JoinedSurfaceFull/9");
+    if (joined != t.end()) {
+      std::printf("  the joined surface takes %.2fx the time of the full tessellation\n",
+                  joined->second / full->second);
     }
     for (const auto& [name, time] : t) {
       if (name.rfind("IncrementalUpdateAfterOneRotation", 0) == 0 ||

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,9 @@ struct JoinPlan {
 /// sleeve leaves the parent (by the rules of docs/junctions.md).
 JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& world,
                        const JoinOptions& options = {});
+/// The same on the body's tubes as Tessellator(options.samples) made them for this posture.
+JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& world,
+                       const JoinOptions& options, const Mesh& tubes);
 
 /// One line saying where a junction's sleeve runs: "right_thigh from pelvis: hole at ...".
 std::string describeJunction(const Body& body, const JoinPlan& plan, const Junction& j);
@@ -90,6 +94,26 @@ struct JoinedSurface {
   std::vector<int> triangleJunction;
   /// Per triangle: 0 tube, 1 between a hole's border and its loop, 2 sleeve.
   std::vector<char> triangleKind;
+};
+
+class Tessellator;
+
+/// Makes the joined surface posture after posture, keeping the tubes' tessellation (updated
+/// incrementally) and its buffers between calls.
+class JoinedTessellator {
+ public:
+  explicit JoinedTessellator(const JoinOptions& options = {});
+  ~JoinedTessellator();
+  JoinedTessellator(const JoinedTessellator&) = delete;
+  JoinedTessellator& operator=(const JoinedTessellator&) = delete;
+  /// The surface of the body in its present posture. Validates the body (ModelError).
+  const JoinedSurface& build(const Body& body);
+  const JoinedSurface& surface() const { return surface_; }
+
+ private:
+  JoinOptions options_;
+  std::unique_ptr<Tessellator> tubes_;
+  JoinedSurface surface_;
 };
 
 /// The figure in its present posture as one mesh (one closed surface when plan.problems is
