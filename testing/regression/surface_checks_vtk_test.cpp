@@ -13,6 +13,7 @@
 #include <string>
 
 #include "human/io.h"
+#include "human/joined_surface.h"
 #include "human/mesh_export.h"
 #include "human/posture.h"
 #include "human/surface_checks.h"
@@ -132,5 +133,26 @@ TEST(SurfaceChecksAgreeWithVtk, VolumeOfEachClosedChain) {
     mass->Update();
     // STL keeps single-precision coordinates: about 1e-7 of the size, a little more in volume.
     EXPECT_NEAR(mass->GetVolume(), r.volume, 1e-5 * r.volume) << "chain " << c;
+  }
+}
+
+// The joined surface (human/joined_surface.h) as the exporters write it: one closed manifold
+// piece for VTK's filters too, enclosing the volume the library reports.
+TEST(SurfaceChecksAgreeWithVtk, TheJoinedSurfaceIsOneClosedMesh) {
+  for (const char* posture : {static_cast<const char*>(nullptr), "shoulder_abduction_170.json",
+                              "hip_flexion_120.json", "sitting.json", "deep_squat.json"}) {
+    const Body body = posed(posture);
+    const JoinedSurface joined = joinedSurface(body);
+    const SurfaceReport r = checkMesh(joined.mesh, body.size());
+    vtkSmartPointer<vtkPolyData> p = throughStl(joined.mesh, body, "joined");
+    const std::string what = posture ? posture : "rest";
+    EXPECT_EQ(featureEdges(p, true), 0) << what;
+    EXPECT_EQ(featureEdges(p, false), 0) << what;
+    EXPECT_EQ(regions(p), 1) << what;
+    EXPECT_EQ(r.components, 1) << what;
+    vtkNew<vtkMassProperties> mass;
+    mass->SetInputData(p);
+    mass->Update();
+    EXPECT_NEAR(mass->GetVolume(), r.volume, 1e-5 * r.volume) << what;
   }
 }

@@ -2,11 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "human/bvh.h"
 #include "human/compare.h"
 #include "human/io.h"
 #include "human/posture.h"
+#include "human/retarget.h"
 #include "human/shapes.h"
 #include "human/surface_checks.h"
 #include "human/tessellate.h"
@@ -100,5 +105,42 @@ TEST(JoinedSurface, StaysOneClosedSurfaceInPostures) {
     EXPECT_EQ(r.components, 1) << p;
     EXPECT_EQ(r.boundaryEdges, 0) << p;
     EXPECT_EQ(r.nonManifoldEdges, 0) << p;
+  }
+}
+
+// The range-of-motion set of data/postures/rom and every tenth frame of the walk: one closed
+// manifold surface each time, smooth across every seam, through every kept control point.
+// (Crossing triangle pairs are reported by surface_report --joined, not asserted here: the
+// default figure's arm and leg chains still fold at the shoulders and ankles.)
+TEST(JoinedSurface, TheRangeOfMotionSetStaysOneClosedSmoothSurface) {
+  std::vector<std::pair<std::string, Body>> poses;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(HUMAN_DATA_DIR) + "/postures/rom")) {
+    if (e.path().extension() == ".json") {
+      poses.emplace_back(e.path().filename().string(), defaultFigure(e.path().filename().string()));
+    }
+  }
+  ASSERT_GE(poses.size(), 60u);
+  const std::string path = std::string(HUMAN_DATA_DIR) + "/default.json";
+  const Body model = loadBody(path);
+  const auto shapes = loadBodyJointShapes(model, path);
+  const Bvh motion = loadBvh(std::string(HUMAN_DATA_DIR) + "/motion/walk_cmu.bvh");
+  const BvhRetarget retarget(model, motion, defaultBvhMap(motion, model));
+  for (int f = 0; f < motion.frames; f += 10) {
+    Body b = model;
+    applyPosture(b, retarget.posture(f));
+    applyJointShapes(b, shapes);
+    poses.emplace_back("walk frame " + std::to_string(f), b);
+  }
+  JoinedTessellator joined;
+  for (const auto& [name, body] : poses) {
+    const JoinedSurface& s = joined.build(body);
+    EXPECT_TRUE(s.plan.problems.empty()) << name;
+    const SurfaceReport r = checkJoinedSurface(body, s);
+    EXPECT_EQ(r.components, 1) << name;
+    EXPECT_EQ(r.boundaryEdges, 0) << name;
+    EXPECT_EQ(r.nonManifoldEdges, 0) << name;
+    EXPECT_LE(r.seamNormalJumpDeg, 0.5) << name;
+    EXPECT_LE(r.controlPointDistance, 1e-4) << name;
   }
 }
