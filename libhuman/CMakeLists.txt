@@ -14,6 +14,7 @@ add_library(human_core
   src/json.cpp
   src/log.cpp
   src/io.cpp
+  src/joined_choice.cpp
   src/joined_mesh.cpp
   src/joined_surface.cpp
   src/mesh.cpp

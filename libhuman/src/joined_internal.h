@@ -65,4 +65,9 @@ SleeveColumn sleeveColumn(const SleeveSurfaces& k, double s, double scale);
 /// The sleeve's point of a column at t, with d/ds in dv and d/dt in du.
 PatchSample sleevePoint(const SleeveColumn& col, double t);
 
+/// How often a sleeve, coarsely tessellated, crosses itself or the first bands of the child's
+/// tube past its cut (the tubes as Tessellator made them): 0 for a sleeve that does not fold.
+int sleeveCrossings(const SleeveSurfaces& k, const TubeLayout& layout, const Mesh& tubes,
+                    int childChain, double scale);
+
 }  // namespace human::joined

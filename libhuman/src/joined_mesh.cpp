@@ -121,23 +121,28 @@ class Builder {
     for (auto& t : m.triangles) t = {to[t[0]], to[t[1]], to[t[2]]};
   }
 
-  // Removes the cells a hole touches, keeps the removed set convex along rows and columns, and
-  // zips the staircase around it to the hole's loop.
+  // Removes the cells a hole (grown by 2 %) meets, keeps the removed set convex along rows and
+  // columns, and zips the staircase around it to the hole's loop.
   void markHole(const Junction& j) {
     TubeGrid& g = grids_[j.parentChain];
     const JunctionPort& p = j.port;
     const double grow = 1.02;
-    auto in = [&](int r, int k) {
-      const double du = (static_cast<double>(r) / g.T - p.u0) / (p.ru * grow);
-      const double dv = (static_cast<double>(k) / g.T - p.v0) / (p.rv * grow);
-      return du * du + dv * dv < 1;
+    // Whether cell (r, k) meets the grown ellipse: in the frame where that is the unit disk the
+    // cell is a rectangle, and its point nearest the centre tells.
+    auto meets = [&](int r, int k) {
+      const double y0 = (static_cast<double>(r) / g.T - p.u0) / (p.ru * grow);
+      const double y1 = (static_cast<double>(r + 1) / g.T - p.u0) / (p.ru * grow);
+      const double x0 = (static_cast<double>(k) / g.T - p.v0) / (p.rv * grow);
+      const double x1 = (static_cast<double>(k + 1) / g.T - p.v0) / (p.rv * grow);
+      const double x = std::clamp(0.0, x0, x1), y = std::clamp(0.0, y0, y1);
+      return x * x + y * y < 1;
     };
     const int kc = static_cast<int>(std::lround(p.v0 * g.T));
     const int k0 = kc - g.cols / 2, k1 = kc + g.cols / 2;  // unwrapped columns
     std::map<int, std::pair<int, int>> rows;               // row -> [first, last] removed col
     for (int r = g.rowBegin; r < g.rowEnd; ++r) {
       for (int k = k0; k < k1; ++k) {
-        if (in(r, k) || in(r + 1, k) || in(r, k + 1) || in(r + 1, k + 1)) {
+        if (meets(r, k)) {
           auto it = rows.find(r);
           if (it == rows.end()) {
             rows[r] = {k, k};

@@ -455,12 +455,42 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
     }
   }
 
-  for (Junction& j : plan.junctions) {
-    joined::SleeveSurfaces k{&surfaces[j.parentChain], &surfaces[j.childChain], &j};
+  // Of the child's first rings outside its parent, the sleeve runs to the first one whose
+  // sleeve neither folds nor crosses the child's tube (a child that runs along its parent
+  // before it leaves it, as a clavicle over the torso, is cut where it has left), else to the
+  // one with the fewest crossings.
+  auto phaseOf = [&](Junction& j) {
+    const joined::SleeveSurfaces k{&surfaces[j.parentChain], &surfaces[j.childChain], &j};
     const int columns = surfaces[j.childChain].points() * (options.samples - 1);
     j.port.phase = j.port.kind == JunctionPort::Hole
                        ? bestPhase(k, j.port, columns, 2 * columns, 2 * M_PI)
                        : bestPhase(k, j.port, columns, columns, surfaces[j.parentChain].points());
+    return joined::sleeveCrossings(k, layout, tubes, j.childChain, options.tangentScale);
+  };
+  for (size_t i = 0; i < plan.junctions.size(); ++i) {
+    Junction& j = plan.junctions[i];
+    const int m = static_cast<int>(plan.chains[j.childChain].rings.size());
+    Junction best = j;
+    int fewest = std::numeric_limits<int>::max();
+    for (int r = j.ring; r <= std::min(j.ring + 3, m - 3) && fewest > 0; ++r) {
+      Junction t = j;
+      t.ring = r;
+      if (t.port.kind == JunctionPort::Hole && r != j.ring) {
+        Eigen::Vector3d centre;
+        double radius;
+        ringCentre(body, world, plan.chains[j.childChain], r, centre, radius);
+        const Eigen::Vector2d nearest =
+            nearestOnTube(surfaces[j.parentChain], layout, j.parentChain, tubes, centre);
+        if (!sizeHole(t, i, nearest, radius)) continue;
+      }
+      const int crossings = phaseOf(t);
+      if (crossings < fewest) {
+        fewest = crossings;
+        best = t;
+      }
+    }
+    j = best;
+    plan.firstRing[j.childChain] = j.ring;
   }
   return plan;
 }
