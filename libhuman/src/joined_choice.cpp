@@ -26,7 +26,7 @@ struct Soup {
 }  // namespace
 
 int sleeveCrossings(const SleeveSurfaces& k, const TubeLayout& layout, const Mesh& tubes,
-                    int childChain, double scale) {
+                    int childChain, double scale, int limit) {
   // The sleeve's middle, coarsely: its rows near the seams touch the tubes they meet.
   const int columns = 24, rows = 4;
   Soup sleeve;
@@ -65,10 +65,22 @@ int sleeveCrossings(const SleeveSurfaces& k, const TubeLayout& layout, const Mes
       tube.add(rowAt[r] + c, rowAt[r + 1] + c1, rowAt[r + 1] + c);
     }
   }
+  // Only the tube's triangles within the sleeve's box can cross it.
+  Eigen::Vector3d lo = sleeve.p.front(), hi = sleeve.p.front();
+  for (const auto& q : sleeve.p) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  std::vector<size_t> near;
+  for (size_t j = 0; j < tube.t.size(); ++j) {
+    if ((tube.lo[j].array() <= hi.array()).all() && (lo.array() <= tube.hi[j].array()).all()) {
+      near.push_back(j);
+    }
+  }
   int crossings = 0;
-  for (size_t i = 0; i < sleeve.t.size(); ++i) {
+  for (size_t i = 0; i < sleeve.t.size() && crossings < limit; ++i) {
     const auto& a = sleeve.t[i];
-    for (size_t j = 0; j < tube.t.size(); ++j) {
+    for (size_t j : near) {
       if (!sleeve.boxes(i, tube, j)) continue;
       const auto& b = tube.t[j];
       crossings += trianglesIntersect(sleeve.p[a[0]], sleeve.p[a[1]], sleeve.p[a[2]], tube.p[b[0]],

@@ -67,7 +67,8 @@ PatchSample sleevePoint(const SleeveColumn& col, double t);
 
 /// How often a sleeve, coarsely tessellated, crosses itself or the first bands of the child's
 /// tube past its cut (the tubes as Tessellator made them): 0 for a sleeve that does not fold.
+/// Counting stops at `limit`.
 int sleeveCrossings(const SleeveSurfaces& k, const TubeLayout& layout, const Mesh& tubes,
-                    int childChain, double scale);
+                    int childChain, double scale, int limit);
 
 }  // namespace human::joined

@@ -25,6 +25,23 @@ ChainSurface::ChainSurface(const Body& body, const Chain& chain,
   closedEnd_ = t.closedEnd;
 }
 
+namespace {
+
+// The cardinal basis of thesis 4.1 at t, and its derivative: [t^3 t^2 t 1] M(a), written out.
+void cardinalAt(double t, double a, double w[4], double d[4]) {
+  const double t2 = t * t, t3 = t2 * t;
+  w[0] = -a * t3 + 2 * a * t2 - a * t;
+  w[1] = (2 - a) * t3 + (a - 3) * t2 + 1;
+  w[2] = (a - 2) * t3 + (3 - 2 * a) * t2 + a * t;
+  w[3] = a * t3 - a * t2;
+  d[0] = -3 * a * t2 + 4 * a * t - a;
+  d[1] = 3 * (2 - a) * t2 + 2 * (a - 3) * t;
+  d[2] = 3 * (a - 2) * t2 + 2 * (3 - 2 * a) * t + a;
+  d[3] = 3 * a * t2 - 2 * a * t;
+}
+
+}  // namespace
+
 PatchSample ChainSurface::at(double u, double v) const {
   const int i = std::clamp(static_cast<int>(std::floor(u)), 0, m_ - 2);
   const double fu = u - i;
@@ -33,15 +50,24 @@ PatchSample ChainSurface::at(double u, double v) const {
   int j = static_cast<int>(std::floor(vv));
   if (j >= n_) j = n_ - 1;
   const double fv = vv - j;
-  PatchControl g;
+  double wu[4], du[4], wv[4], dv[4];
+  cardinalAt(fu, tension_, wu, du);
+  cardinalAt(fv, tension_, wv, dv);
+  int col[4];
+  for (int b = 0; b < 4; ++b) col[b] = ((j - 1 + b) % n_ + n_) % n_;
+  PatchSample s{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   for (int a = 0; a < 4; ++a) {
-    const int ring = i - 1 + a;
+    const Eigen::Vector3d* row = &p_[static_cast<size_t>(i + a) * n_];  // ring i - 1 + a
+    Eigen::Vector3d q = Eigen::Vector3d::Zero(), dq = Eigen::Vector3d::Zero();
     for (int b = 0; b < 4; ++b) {
-      const int pt = ((j - 1 + b) % n_ + n_) % n_;
-      g.g[a][b] = p_[static_cast<size_t>(ring + 1) * n_ + pt];
+      q += wv[b] * row[col[b]];
+      dq += dv[b] * row[col[b]];
     }
+    s.position += wu[a] * q;
+    s.du += du[a] * q;
+    s.dv += wu[a] * dq;
   }
-  return evaluatePatch(g, fu, fv, tension_);
+  return s;
 }
 
 Eigen::Vector3d ChainSurface::normal(const PatchSample& s) const {
@@ -197,14 +223,18 @@ namespace {
 // search around it.
 Eigen::Vector2d nearestOnTube(const ChainSurface& s, const joined::TubeLayout& layout, int chain,
                               const Mesh& tubes, const Eigen::Vector3d& q) {
-  const auto [begin, end] = layout.range(chain);
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector2d at(0, 0);
-  for (int v = begin; v < end; ++v) {
-    const double d = (tubes.positions[v] - q).squaredNorm();
-    if (d < best) {
-      best = d;
-      at = tubes.uv[v];
+  // Every second row and column: the finer search below spans a sample either way.
+  for (int r = 0; r < layout.rows(chain); r += 2) {
+    for (int k = 0; k < layout.cols(chain); k += 2) {
+      const int v = layout.vertex(chain, r, k);
+      const double d = (tubes.positions[v] - q).squaredNorm();
+      if (d < best) {
+        best = d;
+        at = tubes.uv[v];
+      }
+      if (layout.poleRow(chain, r)) break;
     }
   }
   const Eigen::Vector2d c = at;
@@ -226,14 +256,17 @@ Eigen::Vector2d nearestOnTube(const ChainSurface& s, const joined::TubeLayout& l
 // Whether q lies inside a tube: behind the tube's outward normal at its nearest vertex.
 bool insideTube(const joined::TubeLayout& layout, int chain, const Mesh& tubes,
                 const Eigen::Vector3d& q) {
-  const auto [begin, end] = layout.range(chain);
   double best = std::numeric_limits<double>::infinity();
-  int at = begin;
-  for (int v = begin; v < end; ++v) {
-    const double d = (tubes.positions[v] - q).squaredNorm();
-    if (d < best) {
-      best = d;
-      at = v;
+  int at = 0;
+  for (int r = 0; r < layout.rows(chain); r += 2) {
+    for (int k = 0; k < layout.cols(chain); k += 2) {
+      const int v = layout.vertex(chain, r, k);
+      const double d = (tubes.positions[v] - q).squaredNorm();
+      if (d < best) {
+        best = d;
+        at = v;
+      }
+      if (layout.poleRow(chain, r)) break;
     }
   }
   return (q - tubes.positions[at]).dot(tubes.normals[at]) < 0;
@@ -459,13 +492,13 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
   // sleeve neither folds nor crosses the child's tube (a child that runs along its parent
   // before it leaves it, as a clavicle over the torso, is cut where it has left), else to the
   // one with the fewest crossings.
-  auto phaseOf = [&](Junction& j) {
+  auto phaseOf = [&](Junction& j, int limit) {
     const joined::SleeveSurfaces k{&surfaces[j.parentChain], &surfaces[j.childChain], &j};
     const int columns = surfaces[j.childChain].points() * (options.samples - 1);
     j.port.phase = j.port.kind == JunctionPort::Hole
                        ? bestPhase(k, j.port, columns, 2 * columns, 2 * M_PI)
                        : bestPhase(k, j.port, columns, columns, surfaces[j.parentChain].points());
-    return joined::sleeveCrossings(k, layout, tubes, j.childChain, options.tangentScale);
+    return joined::sleeveCrossings(k, layout, tubes, j.childChain, options.tangentScale, limit);
   };
   for (size_t i = 0; i < plan.junctions.size(); ++i) {
     Junction& j = plan.junctions[i];
@@ -483,7 +516,7 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
             nearestOnTube(surfaces[j.parentChain], layout, j.parentChain, tubes, centre);
         if (!sizeHole(t, i, nearest, radius)) continue;
       }
-      const int crossings = phaseOf(t);
+      const int crossings = phaseOf(t, fewest);
       if (crossings < fewest) {
         fewest = crossings;
         best = t;

@@ -118,15 +118,6 @@ int main(int argc, char** argv) {
           };
           for (const IntersectingPair& p : row.report.pairs) {
             const std::string a = part(p.a), b = part(p.b);
-            if (getenv("SHOWPAIRS") && (j.triangleKind[p.a] == 1 || j.triangleKind[p.b] == 1)) {
-              for (int t : {p.a, p.b}) {
-                std::printf("    %s:", part(t).c_str());
-                for (int v : j.mesh.triangles[t]) {
-                  std::printf(" (%.3f %.3f)", j.mesh.uv[v].x(), j.mesh.uv[v].y());
-                }
-                std::printf("\n");
-              }
-            }
             ++parts[std::min(a, b) + " x " + std::max(a, b)];
           }
           for (const auto& [k, v] : parts) std::printf("  %s: %d\n", k.c_str(), v);
