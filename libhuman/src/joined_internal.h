@@ -54,8 +54,10 @@ class TubeLayout {
 };
 
 /// The planner, on the tubes already tessellated (Tessellator's layout, `options.samples`).
+/// `previous`, when given, is the plan of the same body in an earlier posture: its cuts are
+/// tried first.
 JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
-              const JoinOptions& options, const Mesh& tubes);
+              const JoinOptions& options, const Mesh& tubes, const JoinPlan* previous);
 
 /// A sleeve's boundary data at one s: both curves, both end tangents, and their s-derivatives.
 struct SleeveColumn {

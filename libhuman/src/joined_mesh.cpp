@@ -41,7 +41,10 @@ class Builder {
     world_ = body_.worldTransforms();
     const std::vector<Chain> chains = body_.chains();
     layout_ = std::make_unique<joined::TubeLayout>(body_, chains, o_.samples);
-    out_.plan = joined::plan(body_, world_, o_, tubes_);
+    // The last plan, when it was of this body's layout, guides the new one.
+    const bool same = out_.plan.chains.size() == chains.size() && !out_.mesh.positions.empty();
+    JoinPlan before = same ? std::move(out_.plan) : JoinPlan();
+    out_.plan = joined::plan(body_, world_, o_, tubes_, same ? &before : nullptr);
     const JoinPlan& plan = out_.plan;
     // Every tube vertex as the Tessellator made it; the triangles are made again.
     out_.mesh = tubes_;
@@ -390,6 +393,12 @@ JoinedTessellator::~JoinedTessellator() = default;
 
 const JoinedSurface& JoinedTessellator::build(const Body& body) {
   const Mesh& tubes = tubes_->update(body);  // validates the body
+  Builder(body, tubes, options_, surface_).build();
+  return surface_;
+}
+
+const JoinedSurface& JoinedTessellator::build(const Body& body, const BodyChange& change) {
+  const Mesh& tubes = tubes_->update(body, change);
   Builder(body, tubes, options_, surface_).build();
   return surface_;
 }

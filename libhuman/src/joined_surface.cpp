@@ -334,18 +334,18 @@ double bestPhase(const joined::SleeveSurfaces& k, JunctionPort port, int columns
 JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& world,
                        const JoinOptions& options) {
   Tessellator tess(options.samples);
-  return joined::plan(body, world, options, tess.build(body));
+  return joined::plan(body, world, options, tess.build(body), nullptr);
 }
 
 JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& world,
                        const JoinOptions& options, const Mesh& tubes) {
-  return joined::plan(body, world, options, tubes);
+  return joined::plan(body, world, options, tubes, nullptr);
 }
 
 namespace joined {
 
 JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
-              const JoinOptions& options, const Mesh& tubes) {
+              const JoinOptions& options, const Mesh& tubes, const JoinPlan* previous) {
   JoinPlan plan;
   plan.chains = body.chains();
   const int nc = static_cast<int>(plan.chains.size());
@@ -505,7 +505,22 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
     const int m = static_cast<int>(plan.chains[j.childChain].rings.size());
     Junction best = j;
     int fewest = std::numeric_limits<int>::max();
-    for (int r = j.ring; r <= std::min(j.ring + 3, m - 3) && fewest > 0; ++r) {
+    // The ring the previous plan cut this child at is tried first: a surface made posture
+    // after posture keeps its cut while that sleeve stays clear.
+    std::vector<int> rings;
+    if (previous) {
+      for (const Junction& o : previous->junctions) {
+        if (o.childChain == j.childChain && o.ring > j.ring && o.ring <= j.ring + 3 &&
+            o.ring <= m - 3) {
+          rings.push_back(o.ring);
+        }
+      }
+    }
+    for (int r = j.ring; r <= std::min(j.ring + 3, m - 3); ++r) {
+      if (std::find(rings.begin(), rings.end(), r) == rings.end()) rings.push_back(r);
+    }
+    for (size_t c = 0; c < rings.size() && fewest > 0; ++c) {
+      const int r = rings[c];
       Junction t = j;
       t.ring = r;
       if (t.port.kind == JunctionPort::Hole && r != j.ring) {

@@ -143,6 +143,40 @@ set_tests_properties(compare_default_side_by_side render_subdivision_smoothing
 set_tests_properties(compare_default_json_has_every_surface compare_bad_file_exits_2_naming_it
   compare_bad_pose_exits_2 compare_pose_of_unknown_segment_exits_2 compare_knee_at_100_degrees
   render_bad_smoothing_exits_2 PROPERTIES TIMEOUT 60 LABELS "regression;cli")
+
+# The one closed surface (docs/junctions.md) against the seven tubes, at the shoulder and the
+# hip in the postures of issue 10, each view framed on the joint: joined_* and tubes_* baselines
+# side by side in the README.
+set(junction_views
+  "shoulder_abduction_000|front|upper_torso,right_clavicle,left_clavicle,right_upper_arm"
+  "shoulder_abduction_090|front|upper_torso,right_clavicle,left_clavicle,right_upper_arm"
+  "shoulder_abduction_170|front|upper_torso,right_clavicle,left_clavicle,right_upper_arm"
+  "hip_flexion_000|side|pelvis,right_hip,left_hip,right_thigh"
+  "hip_flexion_090|side|pelvis,right_hip,left_hip,right_thigh"
+  "hip_flexion_120|side|pelvis,right_hip,left_hip,right_thigh"
+  "sitting|perspective|pelvis,lower_torso,right_hip,left_hip,right_thigh,left_thigh")
+foreach(entry IN LISTS junction_views)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 posture)
+  list(GET parts 1 view)
+  list(GET parts 2 focus)
+  foreach(smoothing joined cardinal)
+    set(name ${posture})
+    if(smoothing STREQUAL "joined")
+      set(name joined_${posture})
+    else()
+      set(name tubes_${posture})
+    endif()
+    add_test(NAME render_${name}
+      COMMAND bash ${here}/render_compare.sh
+        $<TARGET_FILE:human> ${HUMAN_DATA_DIR}/default.json ${out}/${name}.png
+        ${here}/baselines/${name}.png
+        --posture ${HUMAN_DATA_DIR}/postures/rom/${posture}.json --smoothing ${smoothing}
+        --view ${view} --focus ${focus} --size 480x400 --no-skeleton)
+    set_tests_properties(render_${name} PROPERTIES TIMEOUT 180 LABELS "regression;render")
+  endforeach()
+endforeach()
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/files.cmake)
 
 # The surface checks against vtkFeatureEdges, vtkPolyDataConnectivityFilter and vtkMassProperties.

@@ -10,6 +10,7 @@
 
 #include "human/basis.h"
 #include "human/body.h"
+#include "human/change.h"
 #include "human/mesh.h"
 #include "human/surface_checks.h"
 
@@ -108,6 +109,9 @@ class JoinedTessellator {
   JoinedTessellator& operator=(const JoinedTessellator&) = delete;
   /// The surface of the body in its present posture. Validates the body (ModelError).
   const JoinedSurface& build(const Body& body);
+  /// The same, told what changed since the last call (the Editor's record): the tubes are
+  /// brought up to date from it (Tessellator::update), the junctions made again.
+  const JoinedSurface& build(const Body& body, const BodyChange& change);
   const JoinedSurface& surface() const { return surface_; }
 
  private:
