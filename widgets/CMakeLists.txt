@@ -22,6 +22,7 @@ add_library(human_widgets
   src/modeller_actions.cpp
   src/modeller_menu.cpp
   src/modeller_scene.cpp
+  src/modeller_scene_grid.cpp
   src/modeller_window.cpp
   src/commands.cpp
   src/help_text.cpp
@@ -46,6 +47,7 @@ add_library(human_widgets
   src/view.cpp
   src/view_layout.cpp
   src/vtkHumanModellerStyle.cpp
+  src/scene_data.cpp
   src/scene_picker.cpp
   src/x_pointer.cpp
 )

@@ -61,4 +61,14 @@ std::vector<char> BodyChange::moved(const Body& body) const {
   return m;
 }
 
+bool BodyChange::rigid(const Body& body) const {
+  if (all_ || topology_ || !rings_.empty() || (!root_ && placed_.empty())) return false;
+  if (placed_.empty()) return true;
+  // Placing a root segment moves its subtree only: rigid when it is the body's one root.
+  int roots = 0;
+  for (int i = 0; i < body.size(); ++i) roots += body.segment(i).parent < 0;
+  return roots == 1 && placed_.size() == 1 && placed_[0] >= 0 && placed_[0] < body.size() &&
+         body.segment(placed_[0]).parent < 0;
+}
+
 }  // namespace human

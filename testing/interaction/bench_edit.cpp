@@ -1,8 +1,13 @@
 // human_edit_bench: frame times of the modeller at 1280x800 while a MOVE JOINT drag is
-// replayed (with SHAPE at the joints, as human edit does), beside the frame time of the same
-// window with an empty scene (the renderer's floor, measured in the same run, one empty frame
-// between every two drag frames), and the latency of picking in each view.
-//   human_edit_bench [--frames N] [--size WxH] [--samples S] [--segment NAME] [--model-only]
+// replayed (with SHAPE at the joints, as human edit does), and a MOVE OBJECT drag, beside the
+// frame time of the same window with an empty scene (the renderer's floor, measured in the same
+// run, one empty frame between every two drag frames), and the latency of picking in each view.
+//   human_edit_bench [--frames N] [--size WxH] [--samples S] [--segment NAME|object]
+//                    [--rewrite] [--parts] [--model-only]
+// --rewrite writes every change into the actors' data, a rigid motion of the whole figure too
+// (by default that one is drawn by moving the actors with a matrix). --parts prints, for the
+// views as the drag leaves them, the frame against the floor with each kind of actor hidden.
+#include <vtkActor.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -71,10 +76,28 @@ double emptyFrame(hw::ModellerWindow& w, bool furniture = true) {
   return t;
 }
 
-// Presses on the segment in FRONT and holds for the menu's first item: MOVE JOINT.
+// Presses on the segment in FRONT and holds for the menu's first item: MOVE JOINT. For
+// "object", presses on empty space in FRONT and holds on the menu's second item: MOVE OBJECT.
 human::testing::EventScript startDrag(hw::ModellerWindow& w, const std::string& segment) {
-  const human::testing::Places at(w.modeller());
+  hw::Modeller& m = w.modeller();
+  const human::testing::Places at(m);
   human::testing::EventScript e(w.parts().interactor);
+  if (segment == "object") {
+    const double* vp = m.layout().renderer(hw::View::Front)->GetViewport();
+    const int* size = w.parts().window->GetSize();
+    const int x = static_cast<int>((vp[0] + 0.1 * (vp[2] - vp[0])) * size[0]);
+    const int y = static_cast<int>((vp[1] + 0.5 * (vp[3] - vp[1])) * size[1]);
+    e.move(x, y);
+    e.press(hw::Button::Left);
+    const Eigen::Vector2i q = at.menuItem(1);
+    e.glide(q.x(), q.y(), 4);
+    e.timer();
+    if (m.mode() != hw::Mode::MoveObject) {
+      std::fprintf(stderr, "human_edit_bench: MOVE OBJECT was not entered\n");
+      std::exit(1);
+    }
+    return e;
+  }
   const Eigen::Vector2i p = at.findSegment(hw::View::Front, segment);
   e.move(p.x(), p.y());
   e.press(hw::Button::Left);
@@ -82,10 +105,45 @@ human::testing::EventScript startDrag(hw::ModellerWindow& w, const std::string& 
   return e;
 }
 
+// The still views of a drag against the floor (medians of frame pairs), with everything shown
+// and with one kind of actor hidden at a time: what each costs to draw.
+void drawnParts(hw::ModellerWindow& w) {
+  hw::ModellerScene& scene = w.modeller().scene();
+  auto ratio = [&](const char* what) {
+    std::vector<double> r;
+    for (int k = 0; k < 60; ++k) {
+      const double f = emptyFrame(w);
+      const auto t0 = Clock::now();
+      w.parts().window->Render();
+      r.push_back(seconds(t0) / f);
+    }
+    std::printf("    %-40s %6.2f x the floor\n", what, stats(r).median);
+  };
+  std::vector<vtkActor*> grid, surface;
+  for (hw::View v : {hw::View::Front, hw::View::Side, hw::View::Top, hw::View::Global}) {
+    grid.push_back(scene.gridActor(v));
+    surface.push_back(scene.surfaceActor(v));
+  }
+  auto without = [&](const char* what, const std::vector<vtkActor*>& actors) {
+    std::vector<int> shown;
+    for (vtkActor* a : actors) {
+      shown.push_back(a->GetVisibility());
+      a->VisibilityOff();
+    }
+    ratio(what);
+    for (size_t k = 0; k < actors.size(); ++k) actors[k]->SetVisibility(shown[k]);
+  };
+  ratio("still, everything drawn");
+  without("without the grid", grid);
+  without("without the surface", surface);
+  without("without the control points", {scene.pointsActor()});
+  without("without the segment lines", {scene.skeletonActor()});
+}
+
 // A MOVE JOINT drag: press on the segment in FRONT, hold for the menu's first item, then
 // `frames` motion events of 2 pixels; each event renders, as in the live modeller.
-Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double* surface,
-           Stats* stillFrame, std::vector<double>& floor, std::vector<double>& t) {
+Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, bool parts,
+           double* surface, Stats* stillFrame, std::vector<double>& floor, std::vector<double>& t) {
   hw::Modeller& m = w.modeller();
   human::testing::EventScript e = startDrag(w, segment);
   std::vector<double> s, still;
@@ -104,6 +162,7 @@ Stats drag(hw::ModellerWindow& w, const std::string& segment, int frames, double
     still.push_back(seconds(t0));
   }
   *stillFrame = stats(still);
+  if (parts) drawnParts(w);
   e.release(hw::Button::Left);
   *surface = stats(s).median;
   return stats(t);
@@ -150,6 +209,11 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--samples")) samples = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--segment")) only = argv[++i];
   }
+  bool rewrite = false, parts = false;
+  for (int i = 1; i < argc; ++i) {
+    rewrite |= !std::strcmp(argv[i], "--rewrite");
+    parts |= !std::strcmp(argv[i], "--parts");
+  }
   const bool modelOnly = argc > 1 && !std::strcmp(argv[argc - 1], "--model-only");
   human::testing::ensureXServer();
   hw::ModellerOptions options;
@@ -159,10 +223,12 @@ int main(int argc, char** argv) {
                                        human::testing::defaultJointShapes()),
                        options, hw::KeyBindings::defaults(), width, height, false);
   hw::Modeller& m = w.modeller();
+  m.scene().setRigidByMatrix(!rewrite);
   for (int k = 0; k < 5; ++k) w.parts().window->Render();  // warm up (shader compilation)
 
-  std::printf("human_edit_bench: %dx%d, default figure, %d frames each, samples %d\n", width,
-              height, frames, options.samples);
+  std::printf("human_edit_bench: %dx%d, default figure, %d frames each, samples %d%s\n", width,
+              height, frames, options.samples,
+              rewrite ? ", every change written into the data" : "");
   std::printf("%-44s %8s %8s %8s\n", "", "median", "p90", "max");
   auto row = [](const char* what, const Stats& s) {
     std::printf("%-44s %6.1f ms %6.1f ms %6.1f ms\n", what, 1e3 * s.median, 1e3 * s.p90,
@@ -181,7 +247,7 @@ int main(int argc, char** argv) {
     row("empty scene: layout, labels, strips (floor)", stats(floor));
     row("whole figure, still (PICK)", stats(still));
   }
-  for (const char* segment : {"right_upper_arm", "right_shank", "pelvis"}) {
+  for (const char* segment : {"right_upper_arm", "right_shank", "pelvis", "object"}) {
     if (!only.empty() && only != segment) continue;
     double surface = 0;
     std::vector<double> floor;
@@ -200,7 +266,13 @@ int main(int argc, char** argv) {
       for (int k = 0; k < frames; ++k) {
         const double step = (k / 20) % 2 ? -0.01 : 0.01;
         const auto t0 = Clock::now();
-        m.editor().rotateJoint(index, Eigen::Vector3d(step, step / 2, 0));
+        if (index >= 0) {
+          m.editor().rotateJoint(index, Eigen::Vector3d(step, step / 2, 0));
+        } else {
+          Eigen::Isometry3d root = m.editor().body().root;
+          root.rotate(Eigen::AngleAxisd(step, Eigen::Vector3d::UnitZ()));
+          m.editor().setRoot(root);
+        }
         const auto t1 = Clock::now();
         m.scene().update(m.editor().body(), m.editor().takeChange());
         edit.push_back(std::chrono::duration<double>(t1 - t0).count());
@@ -212,7 +284,7 @@ int main(int argc, char** argv) {
       continue;
     }
     Stats still;
-    const Stats d = drag(w, segment, frames, &surface, &still, floor, dragged);
+    const Stats d = drag(w, segment, frames, parts, &surface, &still, floor, dragged);
     m.execute("mode.cancel", 0, 0);
     const Stats model = modelSide(w, segment, frames);
     std::vector<double> ratios;
@@ -220,7 +292,11 @@ int main(int argc, char** argv) {
     const double ratio = stats(ratios).median;
     const Stats f = stats(floor);
     char label[96];
-    std::snprintf(label, sizeof label, "MOVE JOINT drag, %s", segment);
+    if (!std::strcmp(segment, "object")) {
+      std::snprintf(label, sizeof label, "MOVE OBJECT drag (full detail)");
+    } else {
+      std::snprintf(label, sizeof label, "MOVE JOINT drag, %s", segment);
+    }
     row(label, d);
     row("  the same views, nothing moving", still);
     std::printf("%-44s %6.3f ms %6.3f ms %6.3f ms\n", "  model side of a frame (no render)",

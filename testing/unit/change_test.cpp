@@ -91,6 +91,68 @@ TEST(BodyChange, AnEditNamesOnlyWhatItChanged) {
   EXPECT_TRUE(e.takeChange().rebuild());
 }
 
+// What the modeller draws through its actors' matrices instead of new points: a change is
+// rigid only when every segment's world transform moved by one and the same motion.
+TEST(BodyChange, IsRigidOnlyWhenTheWholeBodyMovesAsOne) {
+  const std::string path = models::defaultFigurePath();
+  Editor e(loadBody(path));
+  e.setShapeHook(jointShapesHook(loadBodyJointShapes(e.body(), path)));
+  const Body& b = e.body();
+  e.takeChange();
+  EXPECT_FALSE(BodyChange().rigid(b)) << "nothing changed";
+
+  auto movedAsOne = [&](const std::vector<Eigen::Isometry3d>& before) {
+    const std::vector<Eigen::Isometry3d> after = b.worldTransforms();
+    const Eigen::Isometry3d motion = after[0] * before[0].inverse();
+    double gap = 0;
+    for (int i = 0; i < b.size(); ++i) {
+      const Eigen::Isometry3d moved = motion * before[i];
+      gap = std::max(gap, (moved.translation() - after[i].translation()).norm());
+      gap = std::max(gap, (moved.linear() - after[i].linear()).norm());
+    }
+    return gap;
+  };
+  std::vector<Eigen::Isometry3d> before = b.worldTransforms();
+  e.rotateJoint(b.find("pelvis"), Vector3d(0.2, -0.1, 0.3));
+  BodyChange c = e.takeChange();
+  EXPECT_TRUE(c.rigid(b)) << "the root segment turned";
+  EXPECT_LT(movedAsOne(before), 1e-12);
+
+  before = b.worldTransforms();
+  Eigen::Isometry3d root = b.root;
+  root.pretranslate(Vector3d(0.1, 0.2, -0.05)).rotate(Eigen::AngleAxisd(0.4, Vector3d::UnitZ()));
+  e.setRoot(root);
+  c = e.takeChange();
+  EXPECT_TRUE(c.rigid(b)) << "MOVE OBJECT";
+  EXPECT_LT(movedAsOne(before), 1e-12);
+
+  e.rotateJoint(b.find("right_thigh"), Vector3d(0.2, 0, 0));
+  EXPECT_FALSE(e.takeChange().rigid(b)) << "a hip turns the leg alone";
+  e.rotateJoint(b.find("right_shank"), Vector3d(-0.3, 0, 0));
+  EXPECT_FALSE(e.takeChange().rigid(b)) << "SHAPE reshapes the knee";
+  e.rotateJoint(b.find("pelvis"), Vector3d(0.1, 0, 0));
+  e.movePoint(b.find("head"), 2, 1, Vector3d(0.01, 0, 0));
+  EXPECT_FALSE(e.takeChange().rigid(b)) << "a point moved besides";
+  BodyChange all;
+  all.everything();
+  EXPECT_FALSE(all.rigid(b));
+
+  // A second root segment stays where it is when the first one turns.
+  Body two = b;
+  Segment extra = b.segment(b.find("head"));
+  extra.name = "second_root";
+  extra.parent = -1;
+  extra.children.clear();
+  extra.mirrorOf = -1;
+  two.addSegment(extra);
+  BodyChange pelvis;
+  pelvis.placed(two.find("pelvis"));
+  EXPECT_FALSE(pelvis.rigid(two));
+  BodyChange moved;
+  moved.root();
+  EXPECT_TRUE(moved.rigid(two)) << "the root placement moves every root segment";
+}
+
 // Random edits of every kind, with undo, redo and cancel: after each, the surface and the
 // grid updated from the record equal those made from scratch.
 TEST(BodyChange, UpdatesFromTheRecordEqualRebuildsAfterRandomEdits) {

@@ -96,6 +96,9 @@ void Modeller::fitViews() {
 }
 
 void Modeller::afterCamera() {
+  // The clipping ranges come from the actors' bounds: from the data itself, not from a box
+  // around it turned by a matrix.
+  scene_->settle();
   nav_.resetClipping();
   scene_->recolour();
 }
@@ -336,6 +339,7 @@ void Modeller::finishMode(bool commit) {
   mode_ = Mode::Pick;
   fromKey_ = false;
   scene_->setDragDetail(false);
+  scene_->settle();  // a rigid drag drawn by matrix is written into the data at its end
   scene_->setJointAxes(false);
   slots_->hide();
   help_->hide();

@@ -1,6 +1,5 @@
 #include "modeller_scene.h"
 
-#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
@@ -16,25 +15,15 @@
 #include <algorithm>
 #include <chrono>
 
-#include "human/widgets/grid_colour.h"
+#include "scene_data.h"
 #include "surface.h"
 
 namespace human::widgets {
 namespace {
 
 constexpr double kHighlight[3] = {1.0, 0.85, 0.1};
-constexpr int kGridSamples = 8, kDragGridSamples = 4;  // samples a span of the grid curves
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-vtkSmartPointer<vtkPoints> floatPoints() {
-  auto p = vtkSmartPointer<vtkPoints>::New();
-  p->SetDataTypeToFloat();
-  return p;
-}
 
 vtkSmartPointer<vtkActor> lineActor(vtkPolyData* data, const double colour[3], double width,
                                     double pointSize) {
@@ -129,6 +118,16 @@ ModellerScene::ModellerScene(ViewLayout& layout, int samples, int dragSamples)
   axes_->PickableOff();
   axes_->VisibilityOff();
   layout_.addOverlayProp(axes_);
+
+  // What is drawn from the data in world coordinates follows a rigid motion by this matrix;
+  // the highlight and the joint axes are written in the world each time.
+  motionMatrix_ = vtkSmartPointer<vtkMatrix4x4>::New();
+  for (int v = 0; v < 4; ++v) {
+    surfaceActors_[v]->SetUserMatrix(motionMatrix_);
+    gridActors_[v]->SetUserMatrix(motionMatrix_);
+  }
+  for (vtkActor* a : {points_.Get(), skeleton_.Get(), joints_.Get()})
+    a->SetUserMatrix(motionMatrix_);
 }
 
 const human::Body& ModellerScene::noBody() {
@@ -154,6 +153,49 @@ void ModellerScene::update(const human::Body& body, const human::BodyChange& cha
   body_ = &body;
   world_ = body.worldTransforms();  // the one pass of this event
   if (static_cast<int>(shown_.size()) != body.size()) shown_.clear();
+  if (rigidByMatrix_ && !fresh && body.size() > 0 && written_.size() == world_.size() &&
+      c.rigid(body)) {
+    // The whole figure moved as one: the actors move by matrix; only what depends on where
+    // the figure is seen from (the grid's halves) and what is drawn in the world is redone.
+    unwritten_.merge(c);
+    setMotion(world_[0] * written_[0].inverse());
+    surfaceSeconds_ = 0;
+    const auto t = Clock::now();
+    recolour();
+    gridSeconds_ = secondsSince(t);
+    updateHighlight();
+    return;
+  }
+  c.merge(takeUnwritten());
+  write(c);
+}
+
+void ModellerScene::settle() {
+  if (unwritten_.empty()) return;
+  write(takeUnwritten());
+}
+
+void ModellerScene::setRigidByMatrix(bool on) {
+  rigidByMatrix_ = on;
+  if (!on) settle();
+}
+
+human::BodyChange ModellerScene::takeUnwritten() {
+  human::BodyChange c = unwritten_;
+  unwritten_.clear();
+  setMotion(Eigen::Isometry3d::Identity());
+  return c;
+}
+
+void ModellerScene::setMotion(const Eigen::Isometry3d& motion) {
+  if (motion.matrix() == motion_.matrix()) return;
+  motion_ = motion;
+  setMatrix(motionMatrix_, motion);
+}
+
+void ModellerScene::write(const human::BodyChange& c) {
+  const human::Body& body = *body_;
+  written_ = world_;
   updateSurface(c);
   if (c.rebuild()) {
     rebuildGrid();
@@ -164,7 +206,7 @@ void ModellerScene::update(const human::Body& body, const human::BodyChange& cha
     } else {
       updateGridPoints();
     }
-    gridSeconds_ = since(t);
+    gridSeconds_ = secondsSince(t);
   }
   updateSkeletonAndPoints(c.rebuild());
   updateHighlight();
@@ -219,7 +261,7 @@ void ModellerScene::updateSurface(const human::BodyChange& change) {
     normals->Modified();
   }
   if (all) updateTriangles();
-  surfaceSeconds_ = since(t);
+  surfaceSeconds_ = secondsSince(t);
 }
 
 void ModellerScene::updateTriangles() {
@@ -239,96 +281,6 @@ void ModellerScene::updateTriangles() {
   cells->SetData(offsets, connectivity);
   surface_->SetPolys(cells);
   trianglesStale_ = false;
-}
-
-void ModellerScene::rebuildGrid() {
-  const auto t = Clock::now();
-  grid_ = human::gridCurves(*body_, world_, dragging_ ? kDragGridSamples : kGridSamples, shown_);
-  updateGrid();
-  gridSeconds_ = since(t);
-}
-
-void ModellerScene::updateGridPoints() {
-  // The layout is the same: only the points of the chains evaluated again, and their colours.
-  vtkPoints* pts = gridData_->GetPoints();
-  float* p = static_cast<float*>(pts->GetVoidPointer(0));
-  for (human::GridCurves::ChainSpan& span : grid_.chains) {
-    if (!span.dirty) continue;
-    for (int i = span.firstPoint; i < span.firstPoint + span.pointCount; ++i) {
-      for (int k = 0; k < 3; ++k) p[3 * i + k] = static_cast<float>(grid_.points[i][k]);
-    }
-    recolour(span.firstCurve, span.firstCurve + span.curveCount);
-    span.dirty = false;
-  }
-  pts->Modified();
-}
-
-void ModellerScene::updateGrid() {
-  vtkSmartPointer<vtkPoints> pts = floatPoints();
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(grid_.points.size()));
-  for (size_t i = 0; i < grid_.points.size(); ++i) {
-    pts->SetPoint(static_cast<vtkIdType>(i), grid_.points[i].data());
-  }
-  vtkNew<vtkCellArray> lines;
-  gridCellCurve_.clear();
-  curveFirstCell_.assign(grid_.curves.size() + 1, 0);
-  for (size_t c = 0; c < grid_.curves.size(); ++c) {
-    const human::GridCurves::Curve& curve = grid_.curves[c];
-    curveFirstCell_[c] = static_cast<int>(gridCellCurve_.size());
-    if (hidden_.count({curve.segment, curve.ring, curve.point})) continue;
-    const int segments = curve.closed ? curve.count : curve.count - 1;
-    for (int k = 0; k < segments; ++k) {
-      const vtkIdType ids[2] = {curve.first + k, curve.first + (k + 1) % curve.count};
-      lines->InsertNextCell(2, ids);
-      gridCellCurve_.push_back(static_cast<int>(c));
-    }
-  }
-  curveFirstCell_.back() = static_cast<int>(gridCellCurve_.size());
-  gridData_->SetPoints(pts);
-  gridData_->SetLines(lines);
-  for (auto& colours : gridColours_) colours->SetNumberOfTuples(lines->GetNumberOfCells());
-  for (human::GridCurves::ChainSpan& span : grid_.chains) span.dirty = false;
-  recolour();
-}
-
-void ModellerScene::recolour() { recolour(0, static_cast<int>(grid_.curves.size())); }
-
-void ModellerScene::recolour(int firstCurve, int endCurve) {
-  for (int v = 0; v < 4; ++v) {
-    // A view whose grid is hidden (GLOBAL while dragging) is coloured when it is shown again.
-    if (!gridActors_[v]->GetVisibility()) {
-      colourStale_[v] = true;
-      continue;
-    }
-    recolourView(v, firstCurve, endCurve);
-  }
-}
-
-void ModellerScene::recolourView(int v, int firstCurve, int endCurve) {
-  if (firstCurve >= endCurve || curveFirstCell_.empty()) return;
-  const human::Body& body = *body_;
-  // Every line cell is two points first + k, first + k + 1 (mod the curve) of its curve.
-  const float* p = static_cast<const float*>(gridData_->GetPoints()->GetVoidPointer(0));
-  vtkCamera* camera = layout_.camera(static_cast<View>(v));
-  GridCamera eye;
-  camera->GetPosition(eye.eye.data());
-  camera->GetDirectionOfProjection(eye.direction.data());
-  eye.parallel = camera->GetParallelProjection();
-  unsigned char* out = gridColours_[v]->GetPointer(0);
-  for (int curve = firstCurve; curve < endCurve; ++curve) {
-    const human::GridCurves::Curve& cu = grid_.curves[curve];
-    const GridHalves halves(world_[cu.segment], body.segment(cu.segment).length, eye);
-    for (int c = curveFirstCell_[curve]; c < curveFirstCell_[curve + 1]; ++c) {
-      const int k = c - curveFirstCell_[curve];
-      const float* fa = p + 3 * (cu.first + k);
-      const float* fb = p + 3 * (cu.first + (k + 1) % cu.count);
-      const Eigen::Vector3d mid =
-          (Eigen::Vector3d(fa[0], fa[1], fa[2]) + Eigen::Vector3d(fb[0], fb[1], fb[2])) / 2;
-      const unsigned char* colour = halves.front(mid) ? kGridFront : kGridBack;
-      std::copy(colour, colour + 3, out + 3 * c);
-    }
-  }
-  gridColours_[v]->Modified();
 }
 
 void ModellerScene::updateSkeletonAndPoints(bool rebuild) {
@@ -426,9 +378,11 @@ void ModellerScene::updateHighlight() {
                              ? (c.ring < 0 && c.point == s.point)
                              : (c.ring == s.ring && c.point < 0);
       if (!match) continue;
+      // The curve's points are in the data's frame; the highlight is drawn in the world.
       const int segments = c.closed ? c.count : c.count - 1;
       for (int k = 0; k < segments; ++k) {
-        addLine(pts, lines, grid_.points[c.first + k], grid_.points[c.first + (k + 1) % c.count]);
+        addLine(pts, lines, motion_ * grid_.points[c.first + k],
+                motion_ * grid_.points[c.first + (k + 1) % c.count]);
       }
     }
   }
@@ -471,7 +425,13 @@ void ModellerScene::setShownSegments(std::vector<char> shown) {
   shown_ = std::move(shown);
   trianglesStale_ = true;
   if (body_->size() == 0) return;
-  updateTriangles();
+  const human::BodyChange unwritten = takeUnwritten();
+  written_ = world_;
+  if (unwritten.empty()) {
+    updateTriangles();
+  } else {
+    updateSurface(unwritten);  // the rigid motion drawn by matrix, and the triangles shown
+  }
   rebuildGrid();
   updateSkeletonAndPoints(true);
   updateHighlight();
@@ -491,8 +451,12 @@ void ModellerScene::setDragDetail(bool dragging) {
   if (dragging == dragging_) return;
   dragging_ = dragging;
   if (body_->size() > 0) {
-    updateSurface(human::BodyChange());  // what the other tessellator missed
+    // What the other tessellator missed, and any rigid motion drawn by matrix until now.
+    const human::BodyChange unwritten = takeUnwritten();
+    written_ = world_;
+    updateSurface(unwritten);
     rebuildGrid();
+    if (!unwritten.empty()) updateSkeletonAndPoints(false);
     updateHighlight();
   }
   applyVisibility();
@@ -515,44 +479,11 @@ void ModellerScene::applyVisibility() {
   points_->SetVisibility(gridOn_ || dragging_);
 }
 
-void ModellerScene::hideCurve(const Selection& curve) {
-  if (curve.kind == Selection::Kind::VerticalCurve) {
-    hidden_.insert({curve.segment, -1, curve.point});
-  } else if (curve.kind == Selection::Kind::Ring || curve.kind == Selection::Kind::Point) {
-    hidden_.insert({curve.segment, curve.ring, -1});
-  } else {
-    return;
-  }
-  updateGrid();
-  updateHighlight();
-}
-
-void ModellerScene::showAllCurves() {
-  hidden_.clear();
-  updateGrid();
-  updateHighlight();
-}
-
 Selection ModellerScene::pointOfCell(vtkIdType cell) const {
   Selection s;
   if (cell < 0 || cell >= static_cast<vtkIdType>(pointIds_.size())) return s;
   s.kind = Selection::Kind::Point;
   std::tie(s.segment, s.ring, s.point) = pointIds_[cell];
-  return s;
-}
-
-Selection ModellerScene::curveOfCell(vtkIdType cell) const {
-  Selection s;
-  if (cell < 0 || cell >= static_cast<vtkIdType>(gridCellCurve_.size())) return s;
-  const human::GridCurves::Curve& c = grid_.curves[gridCellCurve_[cell]];
-  s.segment = c.segment;
-  if (c.ring >= 0) {
-    s.kind = Selection::Kind::Ring;
-    s.ring = c.ring;
-  } else {
-    s.kind = Selection::Kind::VerticalCurve;
-    s.point = c.point;
-  }
   return s;
 }
 
@@ -584,9 +515,9 @@ Eigen::Vector3d ModellerScene::anchor(const Selection& s) const {
 void ModellerScene::bounds(double out[6]) const {
   double b[6];
   bool any = false;
+  // The data is in the frame it was written in; what is drawn is moved by motion_.
   auto merge = [&](vtkPolyData* d) {
-    if (d->GetNumberOfPoints() == 0) return;
-    d->GetBounds(b);
+    if (!movedBounds(d, motion_, b)) return;
     for (int k = 0; k < 3; ++k) {
       out[2 * k] = any ? std::min(out[2 * k], b[2 * k]) : b[2 * k];
       out[2 * k + 1] = any ? std::max(out[2 * k + 1], b[2 * k + 1]) : b[2 * k + 1];

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <vtkActor.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
@@ -22,7 +23,10 @@
 namespace human::widgets {
 
 /// The actors of the modeller's four views, kept up to date with a body. The surface is made
-/// with Tessellator::update, so a posture change re-evaluates only what changed shape.
+/// with Tessellator::update, so a posture change re-evaluates only what changed shape. A change
+/// that moves the whole figure rigidly (MOVE OBJECT, a drag of the root segment) writes no new
+/// points: the actors drawn in world coordinates are moved by a matrix, motion(), and their
+/// data catches up later (settle(), the end of a drag, the next change that is not rigid).
 class ModellerScene {
  public:
   /// Adds its actors to the layout's renderers. `samples` per patch edge for the surface, and
@@ -39,6 +43,14 @@ class ModellerScene {
   void update(const human::Body& body, const human::BodyChange& change);
   /// Recomputes each view's front/back colours (after a camera moved).
   void recolour();
+  /// Writes a rigid motion drawn by matrix into the actors' data; motion() is identity after.
+  void settle();
+  /// Off: every change is written into the data at once, as before rigid motions were drawn by
+  /// matrix (for comparisons). On by default.
+  void setRigidByMatrix(bool on);
+  /// The motion the world-coordinate actors are drawn with: world() = motion() * the world
+  /// transforms their data was written with. Identity unless a rigid change is unwritten.
+  const Eigen::Isometry3d& motion() const { return motion_; }
 
   /// Per segment: drawn or not (empty: all). Thesis 5.2: while a segment is picked, only it,
   /// its parent and its descendants are drawn.
@@ -68,10 +80,12 @@ class ModellerScene {
                     const Eigen::Isometry3d& turning = Eigen::Isometry3d::Identity(),
                     double size = 0.1);
 
-  /// For picking: the actors, and what a cell of each is.
+  /// For picking: the actors, and what a cell of each is. Their points are in the data's
+  /// frame: the actor's matrix (motion()) takes them to the world.
   vtkActor* pointsActor() const { return points_; }
   vtkActor* skeletonActor() const { return skeleton_; }
   vtkActor* gridActor(View v) const { return gridActors_[static_cast<int>(v)]; }
+  vtkActor* surfaceActor(View v) const { return surfaceActors_[static_cast<int>(v)]; }
   /// The control point of a cell of the points actor, the curve of a cell of a grid actor, the
   /// segment of a cell of the skeleton actor.
   Selection pointOfCell(vtkIdType cell) const;
@@ -83,8 +97,9 @@ class ModellerScene {
   const human::Body& body() const { return *body_; }
   /// World transform of every segment, as of the last update.
   const std::vector<Eigen::Isometry3d>& world() const { return world_; }
+  /// The full-detail tessellator; its mesh lags behind while a rigid change is unwritten.
   const human::Tessellator& tessellator() const { return tess_; }
-  /// Bounds of everything drawn (xmin, xmax, ymin, ymax, zmin, zmax).
+  /// Bounds of everything drawn, where it is drawn (xmin, xmax, ymin, ymax, zmin, zmax).
   void bounds(double out[6]) const;
 
   /// Time the last update() spent, seconds: surface (tessellation and copying into VTK), grid.
@@ -93,6 +108,11 @@ class ModellerScene {
 
  private:
   static const human::Body& noBody();
+  // Writes `change` (with any unwritten rigid motion) into every actor's data.
+  void write(const human::BodyChange& change);
+  // The unwritten rigid changes, the actors' matrices back to identity.
+  human::BodyChange takeUnwritten();
+  void setMotion(const Eigen::Isometry3d& motion);
   void updateSurface(const human::BodyChange& change);
   void updateTriangles();
   void rebuildGrid();       // the curves evaluated again, then updateGrid()
@@ -108,6 +128,13 @@ class ModellerScene {
   ViewLayout& layout_;
   const human::Body* body_ = &noBody();
   std::vector<Eigen::Isometry3d> world_;
+  // Rigid changes drawn by matrix: the world transforms the data was written with, the motion
+  // from them to world_, and the changes not yet written.
+  std::vector<Eigen::Isometry3d> written_;
+  Eigen::Isometry3d motion_ = Eigen::Isometry3d::Identity();
+  human::BodyChange unwritten_;
+  bool rigidByMatrix_ = true;
+  vtkSmartPointer<vtkMatrix4x4> motionMatrix_;
   human::Tessellator tess_, coarse_;
   human::BodyChange fineMissed_, coarseMissed_;  // changes the tessellator not shown missed
   const human::Tessellator* active_ = nullptr;   // the one whose mesh the surface shows

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scene_data.h"
+
 namespace human::widgets {
 namespace {
 
@@ -31,8 +33,8 @@ class Projection {
       for (int j = 0; j < 4; ++j) m_(i, j) = m->GetElement(i, j);
     }
   }
-  Eigen::Vector3d operator()(const double p[3]) const {
-    const Eigen::Vector4d q = m_ * Eigen::Vector4d(p[0], p[1], p[2], 1);
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const {
+    const Eigen::Vector4d q = m_ * p.homogeneous();
     const double w = std::abs(q.w()) > 1e-300 ? q.w() : 1e-300;
     return Eigen::Vector3d(x0_ + (q.x() / w + 1) * w_ / 2, y0_ + (q.y() / w + 1) * h_ / 2,
                            q.z() / w);
@@ -62,20 +64,28 @@ vtkPolyData* dataOf(vtkActor* actor) {
   return vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
 }
 
+// Point `id` of an actor's data where it is drawn: moved by the actor's matrix (the scene
+// draws a rigid motion of the figure that way).
+Eigen::Vector3d drawnPoint(vtkPolyData* data, vtkIdType id, const Eigen::Affine3d& toWorld) {
+  double p[3];
+  data->GetPoint(id, p);
+  return toWorld * Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
 // The nearest vertex cell (each holds one point) within `tolerance` pixels.
 Hit nearestVertex(vtkActor* actor, const Projection& project, const Eigen::Vector2d& q,
                   double tolerance) {
   Hit best;
   vtkPolyData* data = dataOf(actor);
   if (!data) return best;
+  const Eigen::Affine3d toWorld = dataToWorld(actor);
   vtkCellArray* verts = data->GetVerts();
   vtkIdType n;
   const vtkIdType* ids;
   verts->InitTraversal();
   for (vtkIdType c = 0; verts->GetNextCell(n, ids); ++c) {
     if (n < 1) continue;
-    double p[3];
-    data->GetPoint(ids[0], p);
+    const Eigen::Vector3d p = drawnPoint(data, ids[0], toWorld);
     const Eigen::Vector3d s = project(p);
     if (s.z() < -1 || s.z() > 1) continue;  // outside the clipping range
     const double d = (s.head<2>() - q).norm();
@@ -83,7 +93,7 @@ Hit nearestVertex(vtkActor* actor, const Projection& project, const Eigen::Vecto
       best.cell = c;
       best.distance = d;
       best.depth = s.z();
-      best.at = Eigen::Vector3d(p[0], p[1], p[2]);
+      best.at = p;
     }
   }
   return best;
@@ -95,15 +105,15 @@ Hit nearestLine(vtkActor* actor, const Projection& project, const Eigen::Vector2
   Hit best;
   vtkPolyData* data = dataOf(actor);
   if (!data) return best;
+  const Eigen::Affine3d toWorld = dataToWorld(actor);
   vtkCellArray* lines = data->GetLines();
   vtkIdType n;
   const vtkIdType* ids;
   lines->InitTraversal();
   for (vtkIdType c = 0; lines->GetNextCell(n, ids); ++c) {
     if (n < 2) continue;
-    double a[3], b[3];
-    data->GetPoint(ids[0], a);
-    data->GetPoint(ids[1], b);
+    const Eigen::Vector3d a = drawnPoint(data, ids[0], toWorld);
+    const Eigen::Vector3d b = drawnPoint(data, ids[1], toWorld);
     const Eigen::Vector3d sa = project(a), sb = project(b);
     if ((sa.z() < -1 && sb.z() < -1) || (sa.z() > 1 && sb.z() > 1)) continue;
     const Eigen::Vector2d ab = sb.head<2>() - sa.head<2>();
@@ -115,8 +125,7 @@ Hit nearestLine(vtkActor* actor, const Projection& project, const Eigen::Vector2
       best.cell = c;
       best.distance = d;
       best.depth = z;
-      best.at = Eigen::Vector3d(a[0], a[1], a[2]) +
-                t * (Eigen::Vector3d(b[0], b[1], b[2]) - Eigen::Vector3d(a[0], a[1], a[2]));
+      best.at = a + t * (b - a);
     }
   }
   return best;

@@ -8,7 +8,8 @@
 namespace human::widgets {
 
 /// Picks in screen space with the camera and viewport of the view the cursor is in (the poked
-/// renderer): every drawn control point, segment line and grid curve of that view is projected,
+/// renderer): every drawn control point, segment line and grid curve of that view is projected
+/// where it is drawn (its actor's matrix applied: the scene moves a rigid motion that way),
 /// and the one nearest the cursor within the tolerance wins; a control point within a few
 /// pixels wins over any line, and of two equally near, the one nearer the eye. Tolerances are
 /// fractions of the window's diagonal, as vtkPicker's are (PLATFORM.md: about 0.005 for lines).

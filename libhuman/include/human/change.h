@@ -44,6 +44,10 @@ class BodyChange {
   /// Per segment of `body`: its world transform may have changed (it or an ancestor was
   /// placed, or the root moved; every segment when all()).
   std::vector<char> moved(const Body& body) const;
+  /// True when the change moves the whole of `body` by one rigid motion and reshapes nothing:
+  /// only the root and the placement of the body's one root segment changed (MOVE OBJECT, a
+  /// pelvis drag). An empty change is not rigid.
+  bool rigid(const Body& body) const;
 
  private:
   bool all_ = false, topology_ = false, root_ = false;
