@@ -110,6 +110,7 @@ int runEdit(const EditArgs& args) {
       args.slots.empty() ? xdgDir("XDG_DATA_HOME", ".local/share") + "/human/slots" : args.slots;
   options.menuDwellSeconds = args.dwell;
   options.samples = args.samples;
+  options.joined = args.joined;
 
   hw::EditOptions edit;
   edit.width = args.size.width;

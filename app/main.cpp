@@ -242,6 +242,13 @@ Command addEdit(CLI::App& app, const bool& verbose) {
   editCmd->add_option("--save-as", edit.saveAs, "Where ctrl+s saves (default: the model file)");
   addSizeOption(editCmd, edit.size, "Window size WIDTHxHEIGHT");
   addSamplesOption(editCmd, edit.samples, "Surface samples per patch edge");
+  editCmd
+      ->add_option_function<std::string>(
+          "--smoothing", [&edit](const std::string& s) { edit.joined = s == "joined"; },
+          "cardinal (the seven tubes of the thesis) or joined (one closed surface, "
+          "docs/junctions.md)")
+      ->check(CLI::IsMember({"cardinal", "joined"}))
+      ->default_str("cardinal");
   editCmd->add_option("--dwell", edit.dwell, "Seconds to hold the button on a menu item")
       ->check(CLI::Range(0.05, 5.0))
       ->capture_default_str();

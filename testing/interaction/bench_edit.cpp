@@ -3,7 +3,7 @@
 // frame time of the same window with an empty scene (the renderer's floor, measured in the same
 // run, one empty frame between every two drag frames), and the latency of picking in each view.
 //   human_edit_bench [--frames N] [--size WxH] [--samples S] [--segment NAME|object]
-//                    [--rewrite] [--parts] [--model-only]
+//                    [--rewrite] [--parts] [--joined] [--model-only]
 // --rewrite writes every change into the actors' data, a rigid motion of the whole figure too
 // (by default that one is drawn by moving the actors with a matrix). --parts prints, for the
 // views as the drag leaves them, the frame against the floor with each kind of actor hidden.
@@ -209,9 +209,10 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--samples")) samples = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--segment")) only = argv[++i];
   }
-  bool rewrite = false, parts = false;
+  bool rewrite = false, parts = false, joined = false;
   for (int i = 1; i < argc; ++i) {
     rewrite |= !std::strcmp(argv[i], "--rewrite");
+    joined |= !std::strcmp(argv[i], "--joined");
     parts |= !std::strcmp(argv[i], "--parts");
   }
   const bool modelOnly = argc > 1 && !std::strcmp(argv[argc - 1], "--model-only");
@@ -219,6 +220,7 @@ int main(int argc, char** argv) {
   hw::ModellerOptions options;
   options.slotDirectory = "/nonexistent";
   options.samples = samples;
+  options.joined = joined;
   hw::ModellerWindow w(human::Document(human::testing::defaultFigure(), "", "",
                                        human::testing::defaultJointShapes()),
                        options, hw::KeyBindings::defaults(), width, height, false);
@@ -229,6 +231,7 @@ int main(int argc, char** argv) {
   std::printf("human_edit_bench: %dx%d, default figure, %d frames each, samples %d%s\n", width,
               height, frames, options.samples,
               rewrite ? ", every change written into the data" : "");
+  if (joined) std::printf("the joined surface (one closed surface, docs/junctions.md)\n");
   std::printf("%-44s %8s %8s %8s\n", "", "median", "p90", "max");
   auto row = [](const char* what, const Stats& s) {
     std::printf("%-44s %6.1f ms %6.1f ms %6.1f ms\n", what, 1e3 * s.median, 1e3 * s.p90,

@@ -151,9 +151,9 @@ set(junction_views
   "shoulder_abduction_000|front|upper_torso,right_clavicle,left_clavicle,right_upper_arm"
   "shoulder_abduction_090|front|upper_torso,right_clavicle,left_clavicle,right_upper_arm"
   "shoulder_abduction_170|front|upper_torso,right_clavicle,left_clavicle,right_upper_arm"
-  "hip_flexion_000|side|pelvis,right_hip,left_hip,right_thigh"
-  "hip_flexion_090|side|pelvis,right_hip,left_hip,right_thigh"
-  "hip_flexion_120|side|pelvis,right_hip,left_hip,right_thigh"
+  "hip_flexion_000|perspective|pelvis,right_hip,left_hip,right_thigh"
+  "hip_flexion_090|perspective|pelvis,right_hip,left_hip,right_thigh"
+  "hip_flexion_120|perspective|pelvis,right_hip,left_hip,right_thigh"
   "sitting|perspective|pelvis,lower_torso,right_hip,left_hip,right_thigh,left_thigh")
 foreach(entry IN LISTS junction_views)
   string(REPLACE "|" ";" parts "${entry}")

@@ -64,6 +64,7 @@ Modeller::Modeller(vtkRenderWindow* window, human::Document document, ModellerOp
 
   scene_ = std::make_unique<ModellerScene>(*layout_, options_.samples);
   scene_->setDragSurfaceViews(options_.dragSurfaceViews);
+  scene_->setJoined(options_.joined);
   picker_ = std::make_unique<ScenePicker>(*layout_, *scene_);
   // In drawing order: the glyph last, over the menu and the slots.
   help_ = std::make_unique<HelpPanel>(hud_);

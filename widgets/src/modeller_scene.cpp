@@ -49,8 +49,27 @@ void addLine(vtkPoints* pts, vtkCellArray* cells, const Eigen::Vector3d& a,
 
 }  // namespace
 
+ModellerScene::~ModellerScene() = default;
+
+void ModellerScene::setJoined(bool on) {
+  if (on == joinedOn_) return;
+  joinedOn_ = on;
+  if (on && !joinedFine_) {
+    human::JoinOptions fine, coarse;
+    fine.samples = samples_;
+    coarse.samples = dragSamples_;
+    joinedFine_ = std::make_unique<human::JoinedTessellator>(fine);
+    joinedCoarse_ = std::make_unique<human::JoinedTessellator>(coarse);
+  }
+  if (body_->size() > 0) update(*body_);
+}
+
 ModellerScene::ModellerScene(ViewLayout& layout, int samples, int dragSamples)
-    : layout_(layout), tess_(samples), coarse_(dragSamples) {
+    : layout_(layout),
+      tess_(samples),
+      coarse_(dragSamples),
+      samples_(samples),
+      dragSamples_(dragSamples) {
   // The grid and the dots lie exactly on the surface: push the polygons back a little.
   vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
 
@@ -220,12 +239,18 @@ void ModellerScene::updateSurface(const human::BodyChange& change) {
   human::BodyChange& missed = dragging_ ? coarseMissed_ : fineMissed_;
   (dragging_ ? fineMissed_ : coarseMissed_).merge(change);
   missed.merge(change);
-  const human::Mesh& mesh = tess.update(*body_, missed);
+  // The joined surface is made from the tubes of its own tessellator; its triangles may
+  // change with every posture (where the holes lie).
+  human::JoinedTessellator* joined =
+      joinedOn_ ? (dragging_ ? joinedCoarse_.get() : joinedFine_.get()) : nullptr;
+  const human::Mesh& mesh =
+      joined ? joined->build(*body_, missed).mesh : tess.update(*body_, missed);
   missed.clear();
-  if (active_ != &tess) {
-    active_ = &tess;
+  if (joined || active_ != &tess || activeMesh_ != &mesh) {
+    active_ = joined ? nullptr : &tess;
     trianglesStale_ = true;
   }
+  activeMesh_ = &mesh;
   const vtkIdType n = static_cast<vtkIdType>(mesh.positions.size());
   vtkPoints* pts = surface_->GetPoints();
   auto* normals = vtkFloatArray::SafeDownCast(surface_->GetPointData()->GetNormals());
@@ -250,7 +275,7 @@ void ModellerScene::updateSurface(const human::BodyChange& change) {
     }
   };
   // Only what the tessellator wrote, unless the arrays were made afresh or showed the other one.
-  const bool all = trianglesStale_ || tess.stats().full;
+  const bool all = trianglesStale_ || !active_ || tess.stats().full;
   if (all) {
     copy(0, static_cast<int>(n));
   } else {
@@ -265,7 +290,8 @@ void ModellerScene::updateSurface(const human::BodyChange& change) {
 }
 
 void ModellerScene::updateTriangles() {
-  const human::Mesh& mesh = active_->mesh();
+  if (!activeMesh_) return;
+  const human::Mesh& mesh = *activeMesh_;
   vtkNew<vtkTypeInt32Array> offsets, connectivity;
   offsets->Allocate(static_cast<vtkIdType>(mesh.triangles.size()) + 1);
   connectivity->Allocate(3 * static_cast<vtkIdType>(mesh.triangles.size()));

@@ -10,12 +10,14 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <array>
+#include <memory>
 #include <set>
 #include <tuple>
 #include <vector>
 
 #include "human/body.h"
 #include "human/grid.h"
+#include "human/joined_surface.h"
 #include "human/tessellate.h"
 #include "human/widgets/selection.h"
 #include "view_layout.h"
@@ -32,6 +34,11 @@ class ModellerScene {
   /// Adds its actors to the layout's renderers. `samples` per patch edge for the surface, and
   /// `dragSamples` for the surface shown while dragging.
   explicit ModellerScene(ViewLayout& layout, int samples = 9, int dragSamples = 5);
+  ~ModellerScene();
+  /// Draws the one closed surface of human/joined_surface.h instead of the seven tubes (the
+  /// junctions are made again on every update).
+  void setJoined(bool on);
+  bool joined() const { return joinedOn_; }
   ModellerScene(const ModellerScene&) = delete;
   ModellerScene& operator=(const ModellerScene&) = delete;
 
@@ -138,6 +145,10 @@ class ModellerScene {
   human::Tessellator tess_, coarse_;
   human::BodyChange fineMissed_, coarseMissed_;  // changes the tessellator not shown missed
   const human::Tessellator* active_ = nullptr;   // the one whose mesh the surface shows
+  std::unique_ptr<human::JoinedTessellator> joinedFine_, joinedCoarse_;
+  const human::Mesh* activeMesh_ = nullptr;  // the mesh the surface shows
+  bool joinedOn_ = false;
+  int samples_ = 9, dragSamples_ = 5;
   human::GridCurves grid_;
   std::vector<int> gridCellCurve_;     // line cell -> curve index in grid_
   std::array<bool, 4> colourStale_{};  // a hidden view's grid colours wait until it is shown
