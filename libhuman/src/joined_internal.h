@@ -2,12 +2,24 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "human/joined_surface.h"
 
 namespace human::joined {
+
+/// A junction the mesher could not make (a hole's border it could not close or fill): the
+/// surface is made again without it.
+struct JunctionFailure : std::runtime_error {
+  JunctionFailure(int j, const std::string& why) : std::runtime_error(why), junction(j) {}
+  int junction;
+};
+
+/// Takes junction `j` out of a plan: its child keeps its whole tube, its parent its end.
+void dropJunction(const Body& body, JoinPlan& plan, int j, const std::string& why);
 
 /// A point of a seam curve with its s-derivative and the surface's outward normal there.
 struct PortPoint {

@@ -33,19 +33,26 @@ class Builder {
   Builder(const Body& body, const Mesh& tubes, const JoinOptions& o, JoinedSurface& out)
       : body_(body), tubes_(tubes), o_(o), out_(out) {}
 
+  /// The plan for the present posture, the last plan guiding it.
+  void plan() {
+    world_ = body_.worldTransforms();
+    const bool same =
+        out_.plan.chains.size() == body_.chains().size() && !out_.mesh.positions.empty();
+    JoinPlan before = same ? std::move(out_.plan) : JoinPlan();
+    out_.plan = joined::plan(body_, world_, o_, tubes_, same ? &before : nullptr);
+  }
+
   void build() {
     out_.keptPoints.clear();
     out_.triangleJunction.clear();
     out_.triangleKind.clear();
     out_.patches = 0;
     world_ = body_.worldTransforms();
-    const std::vector<Chain> chains = body_.chains();
-    layout_ = std::make_unique<joined::TubeLayout>(body_, chains, o_.samples);
-    // The last plan, when it was of this body's layout, guides the new one.
-    const bool same = out_.plan.chains.size() == chains.size() && !out_.mesh.positions.empty();
-    JoinPlan before = same ? std::move(out_.plan) : JoinPlan();
-    out_.plan = joined::plan(body_, world_, o_, tubes_, same ? &before : nullptr);
+    layout_ = std::make_unique<joined::TubeLayout>(body_, out_.plan.chains, o_.samples);
     const JoinPlan& plan = out_.plan;
+    surfaces_.clear();
+    grids_.clear();
+    holeLoops_.clear();
     // Every tube vertex as the Tessellator made it; the triangles are made again.
     out_.mesh = tubes_;
     out_.mesh.triangles.clear();
@@ -156,13 +163,14 @@ class Builder {
         }
       }
     }
-    if (rows.empty()) throw std::logic_error("a hole removed no cell");
+    const int index = static_cast<int>(&j - out_.plan.junctions.data());
+    if (rows.empty()) throw joined::JunctionFailure(index, "its hole removed no cell");
     // Columns convex too: a column's removed rows run without a gap (rows are already).
     for (int r = rows.begin()->first; r <= rows.rbegin()->first; ++r) {
       if (!rows.count(r)) rows[r] = rows[r - 1];
     }
     if (rows.begin()->first <= g.rowBegin || rows.rbegin()->first >= g.rowEnd - 1) {
-      throw std::logic_error("a hole reaches the end of its tube");
+      throw joined::JunctionFailure(index, "its hole reaches the end of the parent's tube");
     }
     // Directed boundary edges, counter-clockwise about the hole in (v, u).
     std::map<std::pair<int, int>, std::pair<int, int>> next;  // (row, col) -> (row, col)
@@ -193,9 +201,12 @@ class Builder {
       stairAt.emplace_back((static_cast<double>(at.second) / g.T - p.v0) / p.rv,
                            (static_cast<double>(at.first) / g.T - p.u0) / p.ru);
       const auto it = next.find(at);
-      if (it == next.end()) throw std::logic_error("a hole's border does not close");
+      if (it == next.end())
+        throw joined::JunctionFailure(index, "its hole's border does not close");
       at = it->second;
-      if (stair.size() > next.size() + 1) throw std::logic_error("a hole's border does not close");
+      if (stair.size() > next.size() + 1) {
+        throw joined::JunctionFailure(index, "its hole's border does not close");
+      }
     } while (at != first);
     // The hole's loop: the sleeve's first row.
     const ChainSurface& ps = surfaces_[j.parentChain];
@@ -208,10 +219,9 @@ class Builder {
       const joined::PortPoint q = joined::portAt(ps, p, static_cast<double>(i) / K);
       loop.push_back(addVertex(q.position, q.normal, {q.u, q.v}, ps.segmentAt(q.u), j.parentChain));
     }
-    const int index = static_cast<int>(&j - out_.plan.junctions.data());
     holeLoops_[index] = loop;
     const size_t from = out_.mesh.triangles.size();
-    zip(stair, stairAt, loop, loopAt);
+    zip(stair, stairAt, loop, loopAt, index);
     tag(from, index, 1);
   }
 
@@ -221,7 +231,7 @@ class Builder {
   // angle, is one simple polygon, triangulated by clipping ears. No triangle overlaps another
   // in that plane, whatever the shapes of the loops.
   void zip(const std::vector<int>& a, const std::vector<Eigen::Vector2d>& pa,
-           const std::vector<int>& b, const std::vector<Eigen::Vector2d>& pb) {
+           const std::vector<int>& b, const std::vector<Eigen::Vector2d>& pb, int junction) {
     const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
     int ia = 0;
     for (int i = 1; i < na; ++i) {
@@ -276,7 +286,7 @@ class Builder {
         }
         if (empty) ear = k;
       }
-      if (ear < 0) throw std::logic_error("a hole's border cannot be triangulated");
+      if (ear < 0) throw joined::JunctionFailure(junction, "its hole's border cannot be filled");
       const int p = left[(ear + n - 1) % n], c = left[ear], q = left[(ear + 1) % n];
       out_.mesh.triangles.push_back({id[p], id[c], id[q]});
       left.erase(left.begin() + ear);
@@ -391,15 +401,31 @@ JoinedTessellator::JoinedTessellator(const JoinOptions& options)
 
 JoinedTessellator::~JoinedTessellator() = default;
 
+namespace {
+
+// Plans, then meshes; a junction the mesher cannot make is dropped and the rest made again.
+void make(const Body& body, const Mesh& tubes, const JoinOptions& options, JoinedSurface& out) {
+  Builder b(body, tubes, options, out);
+  b.plan();
+  for (;;) {
+    try {
+      b.build();
+      return;
+    } catch (const joined::JunctionFailure& f) {
+      joined::dropJunction(body, out.plan, f.junction, f.what());
+    }
+  }
+}
+
+}  // namespace
+
 const JoinedSurface& JoinedTessellator::build(const Body& body) {
-  const Mesh& tubes = tubes_->update(body);  // validates the body
-  Builder(body, tubes, options_, surface_).build();
+  make(body, tubes_->update(body), options_, surface_);  // update() validates the body
   return surface_;
 }
 
 const JoinedSurface& JoinedTessellator::build(const Body& body, const BodyChange& change) {
-  const Mesh& tubes = tubes_->update(body, change);
-  Builder(body, tubes, options_, surface_).build();
+  make(body, tubes_->update(body, change), options_, surface_);
   return surface_;
 }
 

@@ -449,14 +449,17 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
     j.port.u0 = std::clamp(j.port.u0, lo + grow * j.port.ru, hi - grow * j.port.ru);
     return true;
   };
+  std::vector<int> unsized;
   for (size_t i = 0; i < plan.junctions.size(); ++i) {
     Junction& j = plan.junctions[i];
     if (j.port.kind != JunctionPort::Hole) continue;
     const Candidate& k = candidates[candidateOf[i]];
-    if (!sizeHole(j, i, k.nearest, k.radius)) {
-      plan.problems.push_back("no room for a hole in the parent of chain " +
-                              std::to_string(j.childChain));
-    }
+    if (!sizeHole(j, i, k.nearest, k.radius)) unsized.push_back(static_cast<int>(i));
+  }
+  for (auto it = unsized.rbegin(); it != unsized.rend(); ++it) {
+    dropJunction(body, plan, *it, "its parent's tube has no room for a hole");
+    candidateOf.erase(candidateOf.begin() + *it);
+    cap.erase(cap.begin() + *it);
   }
 
   for (Junction& a : plan.junctions) {
@@ -541,6 +544,19 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
     plan.firstRing[j.childChain] = j.ring;
   }
   return plan;
+}
+
+void dropJunction(const Body& body, JoinPlan& plan, int j, const std::string& why) {
+  const Junction& x = plan.junctions[j];
+  plan.problems.push_back(
+      "chain of '" + body.segment(plan.chains[x.childChain].segments.front()).name + "': " + why);
+  plan.firstRing[x.childChain] = 0;
+  if (x.port.kind == JunctionPort::End) {
+    plan.lastRing[x.parentChain] = static_cast<int>(plan.chains[x.parentChain].rings.size()) - 1;
+  } else if (x.port.kind == JunctionPort::Start) {
+    plan.firstRing[x.parentChain] = 0;
+  }
+  plan.junctions.erase(plan.junctions.begin() + j);
 }
 
 }  // namespace joined

@@ -144,3 +144,38 @@ TEST(JoinedSurface, TheRangeOfMotionSetStaysOneClosedSmoothSurface) {
     EXPECT_LE(r.controlPointDistance, 1e-4) << name;
   }
 }
+
+// A model without branch joints has nothing to join: its one tube.
+TEST(JoinedSurface, AModelWithoutBranchesIsItsTube) {
+  const Body leg = loadBody(std::string(HUMAN_DATA_DIR) + "/leg.json");
+  const JoinedSurface s = joinedSurface(leg);
+  EXPECT_TRUE(s.plan.junctions.empty());
+  const SurfaceReport r = checkMesh(s.mesh, leg.size());
+  EXPECT_EQ(r.components, 1);
+  EXPECT_EQ(r.boundaryEdges, 0);
+  Tessellator tess;
+  EXPECT_EQ(s.mesh.triangles.size(), tess.build(leg).triangles.size());
+}
+
+// A child chain that never leaves its parent cannot be joined: it keeps its own closed tube
+// and the plan says why, instead of the whole surface failing.
+TEST(JoinedSurface, AChildInsideItsParentKeepsItsTubeAndIsNamed) {
+  Body body = defaultFigure();
+  for (const char* name : {"neck", "head"}) {
+    Segment& s = body.segment(body.find(name));
+    for (Ring& r : s.rings) {
+      r.sx *= 0.2;
+      r.sy *= 0.2;
+      r.tz *= 0.2;
+    }
+    s.length *= 0.2;
+  }
+  body.segment(body.find("neck")).restOffset = Eigen::Vector3d(0, 0, -0.12);
+  const JoinedSurface s = joinedSurface(body);
+  ASSERT_EQ(s.plan.problems.size(), 1u);
+  EXPECT_NE(s.plan.problems[0].find("neck"), std::string::npos) << s.plan.problems[0];
+  const SurfaceReport r = checkMesh(s.mesh, body.size());
+  EXPECT_EQ(r.components, 2);
+  EXPECT_EQ(r.boundaryEdges, 0);
+  EXPECT_EQ(r.nonManifoldEdges, 0);
+}
