@@ -172,6 +172,14 @@ class Builder {
     if (rows.begin()->first <= g.rowBegin || rows.rbegin()->first >= g.rowEnd - 1) {
       throw joined::JunctionFailure(index, "its hole reaches the end of the parent's tube");
     }
+    // Another hole's cells must be at least one kept cell away, or the borders would meet.
+    for (const auto& [r, span] : rows) {
+      for (int k = span.first - 1; k <= span.second + 1; ++k) {
+        for (int rr = std::max(r - 1, g.rowBegin); rr <= std::min(r + 1, g.rowEnd - 1); ++rr) {
+          if (g.cell(rr, k)) throw joined::JunctionFailure(index, "its hole meets another");
+        }
+      }
+    }
     // Directed boundary edges, counter-clockwise about the hole in (v, u).
     std::map<std::pair<int, int>, std::pair<int, int>> next;  // (row, col) -> (row, col)
     auto edge = [&](int r0, int c0, int r1, int c1) { next[{r0, c0}] = {r1, c1}; };

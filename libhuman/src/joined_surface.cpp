@@ -462,34 +462,39 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
     cap.erase(cap.begin() + *it);
   }
 
-  for (Junction& a : plan.junctions) {
-    for (Junction& b : plan.junctions) {
-      if (&a >= &b || a.port.kind != JunctionPort::Hole || b.port.kind != JunctionPort::Hole ||
-          a.parentChain != b.parentChain) {
-        continue;
-      }
-      const double n = surfaces[a.parentChain].points();
-      double dv = std::abs(a.port.v0 - b.port.v0);
-      dv = std::min(dv, n - dv);
-      const double du = std::abs(a.port.u0 - b.port.u0);
-      // Shrink both across the direction that separates them until they leave a gap.
-      const double gap = 2.0 / (options.samples - 1);
-      const size_t ia = &a - plan.junctions.data(), ib = &b - plan.junctions.data();
-      if (dv >= du) {
-        const double room = (dv - gap) / 2;
-        a.port.rv = std::min(a.port.rv, room);
-        b.port.rv = std::min(b.port.rv, room);
-        cap[ia].y() = std::min(cap[ia].y(), room);
-        cap[ib].y() = std::min(cap[ib].y(), room);
-      } else {
-        const double room = (du - gap) / 2;
-        a.port.ru = std::min(a.port.ru, room);
-        b.port.ru = std::min(b.port.ru, room);
-        cap[ia].x() = std::min(cap[ia].x(), room);
-        cap[ib].x() = std::min(cap[ib].x(), room);
+  // Two holes in one tube shrink across the direction that separates their centres until
+  // they leave a gap of two samples; the room left is kept as a cap on each.
+  const double gap = 2.0 / (options.samples - 1);
+  auto separate = [&]() {
+    std::vector<size_t> shrunk;
+    for (size_t ia = 0; ia < plan.junctions.size(); ++ia) {
+      for (size_t ib = ia + 1; ib < plan.junctions.size(); ++ib) {
+        Junction &a = plan.junctions[ia], &b = plan.junctions[ib];
+        if (a.port.kind != JunctionPort::Hole || b.port.kind != JunctionPort::Hole ||
+            a.parentChain != b.parentChain) {
+          continue;
+        }
+        const double n = surfaces[a.parentChain].points();
+        double dv = std::abs(a.port.v0 - b.port.v0);
+        dv = std::min(dv, n - dv);
+        const double du = std::abs(a.port.u0 - b.port.u0);
+        const bool alongV = dv >= du;
+        const double room = std::max(((alongV ? dv : du) - gap) / (2 * grow), 0.02);
+        for (const size_t i : {ia, ib}) {
+          Junction& x = plan.junctions[i];
+          double& r = alongV ? x.port.rv : x.port.ru;
+          double& c = alongV ? cap[i].y() : cap[i].x();
+          c = std::min(c, room);
+          if (r > room) {
+            r = room;
+            shrunk.push_back(i);
+          }
+        }
       }
     }
-  }
+    return shrunk;
+  };
+  separate();
 
   // Of the child's first rings outside its parent, the sleeve runs to the first one whose
   // sleeve neither folds nor crosses the child's tube (a child that runs along its parent
@@ -543,6 +548,9 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
     j = best;
     plan.firstRing[j.childChain] = j.ring;
   }
+  // The chosen rings may have moved the holes: separate them again, and pair the loops of
+  // those that shrank with their rings anew.
+  for (const size_t i : separate()) phaseOf(plan.junctions[i], 0);
   return plan;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -178,4 +179,38 @@ TEST(JoinedSurface, AChildInsideItsParentKeepsItsTubeAndIsNamed) {
   EXPECT_EQ(r.components, 2);
   EXPECT_EQ(r.boundaryEdges, 0);
   EXPECT_EQ(r.nonManifoldEdges, 0);
+}
+
+// Random postures within the joint limits (and a little past the ends of open ones): the
+// surface is always made, finite, closed and manifold.
+TEST(JoinedSurface, RandomPosturesWithinTheLimitsGiveClosedFiniteSurfaces) {
+  const Body model = defaultFigure();
+  const std::string path = std::string(HUMAN_DATA_DIR) + "/default.json";
+  const auto shapes = loadBodyJointShapes(model, path);
+  std::mt19937 random(20261217);
+  JoinedTessellator joined;
+  int closed = 0;
+  for (int k = 0; k < 150; ++k) {
+    Body body = model;
+    for (int s = 0; s < body.size(); ++s) {
+      Eigen::Vector3d a;
+      for (int axis = 0; axis < 3; ++axis) {
+        const Limit& l = body.segment(s).limits[axis];
+        const double lo = l ? l->first : -0.5, hi = l ? l->second : 0.5;
+        a[axis] = std::uniform_real_distribution<double>(lo, hi)(random);
+      }
+      body.setPose(s, a);
+    }
+    applyJointShapes(body, shapes);
+    const JoinedSurface& surface = joined.build(body);
+    for (const auto& p : surface.mesh.positions) ASSERT_TRUE(p.allFinite()) << "posture " << k;
+    for (const auto& n : surface.mesh.normals) ASSERT_TRUE(n.allFinite()) << "posture " << k;
+    const MeshMeasures m = measure(surface.mesh);
+    EXPECT_EQ(m.boundaryEdges, 0) << "posture " << k;
+    EXPECT_EQ(m.nonManifoldEdges, 0) << "posture " << k;
+    closed += surface.plan.problems.empty();
+  }
+  // Junctions may be dropped in a posture that leaves them no room, but not as a rule.
+  EXPECT_GE(closed, 140);
+  std::printf("%d of 150 random postures joined every junction\n", closed);
 }
