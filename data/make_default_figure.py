@@ -70,16 +70,17 @@ def angles(r):
     return [round(math.degrees(a), 6) for a in (rx, ry, rz)]
 
 
-def ring(tz, a, b, dy=0.0, tilt=0.0, pole=False, squash=None):
-    """A ring of N points on an ellipse of half-widths a (x) and b (y), centre shifted by dy.
-    `squash` optionally scales the points at the +y (front) and -y (back) sides."""
+def ring(tz, a, b, dy=0.0, tilt=0.0, pole=False, squash=None, phase=0.0, dx=0.0):
+    """A ring of N points on an ellipse of half-widths a (x) and b (y), centre shifted by dx, dy.
+    `squash` optionally scales the points at the +y (front) and -y (back) sides; `phase` (degrees)
+    turns where the first point sits on the ellipse."""
     pts = []
     for j in range(N):
-        t = 2 * math.pi * j / N
+        t = 2 * math.pi * j / N + math.radians(phase)
         x, y = a * math.cos(t), b * math.sin(t)
         if squash:
             y *= squash[0] if y > 0 else squash[1]
-        pts.append([round(x * H, 5), round((y + dy) * H, 5)])
+        pts.append([round((x + dx) * H, 5), round((y + dy) * H, 5)])
     r = {"tz": round(tz * H, 5), "tilt_deg": tilt, "twist_deg": 0, "sx": 0 if pole else 1,
          "sy": 0 if pole else 1, "points": pts}
     return r
@@ -102,6 +103,110 @@ R_ANKLE = [0.058, -0.005, ANKLE]
 R_TOE = add(R_ANKLE, [0.005, FOOT_LENGTH * 0.74, -0.030])
 
 UP, DOWN, FWD = [0, 0, 1], [0, 0, -1], [0, 1, 0]
+
+
+def in_frame(f, v):
+    """A world vector in the coordinates of frame f (columns x, y, z)."""
+    return [dot(f[0], v), dot(f[1], v), dot(f[2], v)]
+
+
+def fan_ring(f, origin, axis, u, d_in, d_out, w, inward, phase=0.0):
+    """A ring in a bend of a chain, for a segment whose frame is f with its proximal joint at
+    `origin` (world). The bend turns about a line through `axis` (world) along the segment's x;
+    the ring lies in the half-plane leaving that line in the direction u (world), from d_in to
+    d_out away from it, and w to either side along it. Rings in such half-planes meet only on
+    the line, which lies outside them all, so the tube does not fold however sharp the bend.
+    The ring's +y points toward the line when `inward`, away from it otherwise."""
+    a = in_frame(f, sub(axis, origin))
+    uu = in_frame(f, u)
+    v = [0, -uu[1], -uu[2]] if inward else [0, uu[1], uu[2]]
+    tilt = math.atan2(v[2], v[1])
+    ya = a[1] / math.cos(tilt)  # the line's y in the ring's plane
+    tz = a[2] - ya * math.sin(tilt)
+    yc = ya + (-1 if inward else 1) * 0.5 * (d_in + d_out)
+    return ring(tz, w, 0.5 * (d_out - d_in), dy=yc, tilt=round(math.degrees(tilt), 6),
+                phase=phase)
+
+
+def rounded(theta, theta_end, r0, r1, p=2.6):
+    """Distance to a rounded corner's outline at angle theta of a bend turning from 0 to
+    theta_end: r0 at the start, r1 at the end, a superellipse of exponent p between."""
+    psi = 0.5 * math.pi * theta / theta_end
+    return 1 / ((math.cos(psi) / r0) ** p + (math.sin(psi) / r1) ** p) ** (1 / p)
+
+
+def turn(u0, u1, t):
+    """The unit vector a fraction t of the way from u0 to u1 (both unit, in one plane)."""
+    ang = math.acos(max(-1.0, min(1.0, dot(u0, u1))))
+    if ang < 1e-12:
+        return u0
+    return add(mul(u0, math.sin((1 - t) * ang) / math.sin(ang)), mul(u1, math.sin(t * ang) / math.sin(ang)))
+
+
+# The shoulder: the clavicle's tube turns down into the upper arm's about a line through the
+# armpit along the clavicle's x (forward), just inside the arm's first ring. The clavicle's last
+# three rings fan about it; the upper arm's first ring lies in the fan's last half-plane. The
+# clavicle's points start on the side toward the line (phase -90) as the arm's do (its x is
+# medial), so that point j runs down one side of the tube from the clavicle into the arm.
+CLAV = frame(sub(R_SHOULDER, R_STERNUM), UP)
+ARM = frame(sub(R_ELBOW, R_SHOULDER), FWD)
+ARM_TOP = (0.010, 0.040, 0.042)  # the upper arm's first ring: tz, half-widths x (medial), y
+# The line lies SHOULDER_GAP inside where a round first ring of the arm would reach. The rings of
+# the bend keep from it SHOULDER_IN0 where the clavicle enters the bend, growing to SHOULDER_IN
+# at the arm's first ring, whose inner side is drawn in to match (the armpit, inside the chest):
+# room for the arm to turn before its first ring meets the clavicle's. SHOULDER_TOP: the
+# shoulder's height above the clavicle's axis.
+SHOULDER_GAP, SHOULDER_IN0, SHOULDER_IN, SHOULDER_TOP, SHOULDER_P = 0.010, 0.010, 0.030, 0.036, 2.6
+SHOULDER_FAN = (0, 20, 40)  # degrees: the clavicle's rings in the bend
+SHOULDER_AXIS = add(add(R_SHOULDER, mul(ARM[2], ARM_TOP[0])), mul(ARM[0], ARM_TOP[1] + SHOULDER_GAP))
+
+
+def arm_top_ring():
+    """The upper arm's first ring, its inner side drawn in to keep SHOULDER_IN from the line."""
+    cut = SHOULDER_IN - SHOULDER_GAP
+    return ring(ARM_TOP[0], ARM_TOP[1] - 0.5 * cut, ARM_TOP[2], dx=-0.5 * cut)
+
+
+def shoulder_rings():
+    u0 = CLAV[1]  # up, across the clavicle
+    u1 = mul(ARM[0], -1)  # lateral, across the arm's first ring
+    u1 = unit(sub(u1, mul(CLAV[0], dot(u1, CLAV[0]))))
+    end = math.acos(dot(u0, u1))
+    r0 = SHOULDER_TOP - dot(sub(SHOULDER_AXIS, R_STERNUM), CLAV[1])
+    r1 = SHOULDER_GAP + 2 * ARM_TOP[1]
+    out = []
+    for deg, w in zip(SHOULDER_FAN, (0.040, 0.041, 0.042)):
+        th = math.radians(deg)
+        d_in = SHOULDER_IN0 + (SHOULDER_IN - SHOULDER_IN0) * th / end
+        out.append(fan_ring(CLAV, R_STERNUM, SHOULDER_AXIS, turn(u0, u1, th / end), d_in,
+                            rounded(th, end, r0, r1, SHOULDER_P), w, False, phase=-90))
+    return out
+
+
+# The ankle: the shank's tube turns forward into the foot's about a line through the front of
+# the ankle along the shank's x, where the shin meets the instep; the heel is the bend's outer
+# side. The shank's last ring and the foot's first three fan about the line.
+SHANK = frame(sub(R_ANKLE, R_KNEE), FWD)
+FOOT = frame(sub(R_TOE, R_ANKLE), UP)
+ANKLE_IN, ANKLE_FRONT, ANKLE_UP, HEEL_BACK, ANKLE_P = 0.016, 0.020, 0.003, 0.020, 2.8
+ANKLE_FAN = (0, 0.5, 1)  # the foot's rings in the bend, as fractions of its angle
+ANKLE_AXIS = add(add(R_ANKLE, mul(SHANK[1], ANKLE_FRONT + ANKLE_IN)), mul(SHANK[2], -(ANKLE_UP + ANKLE_IN)))
+
+
+def ankle_rings():
+    u0 = mul(SHANK[1], -1)  # backward, across the shank
+    u1 = mul(FOOT[1], -1)  # down, across the foot
+    u1 = unit(sub(u1, mul(SHANK[0], dot(u1, SHANK[0]))))
+    end = math.acos(dot(u0, u1))
+    r0 = ANKLE_IN + ANKLE_FRONT + HEEL_BACK
+    r1 = ANKLE_AXIS[2] / -u1[2]  # down to the sole
+    out = []
+    for t, w in zip(ANKLE_FAN, (0.020, 0.024, 0.026)):
+        th = t * end
+        out.append(fan_ring(FOOT, R_ANKLE, ANKLE_AXIS, turn(u0, u1, t), ANKLE_IN,
+                            rounded(th, end, r0, r1, ANKLE_P), w, True))
+    return out
+
 
 # name, parent, proximal joint, distal joint, local y hint (world), rings
 # Ring tz and sizes are fractions of H; tz may lie outside [0, L] (a tube begins inside its
@@ -136,8 +241,8 @@ segments = [
         ring(-0.008, 0.036, 0.034),
         ring(0.010, 0.031, 0.031),
         ring(0.025, 0.030, 0.030),
-        ring(0.038, 0.031, 0.032, dy=0.002),
-        ring(0.045, 0.034, 0.036, dy=0.004),
+        ring(0.033, 0.031, 0.032, dy=0.002),
+        ring(0.039, 0.034, 0.036, dy=0.004),
     ]),
     ("head", "neck", SKULL, [0, 0.005, HEAD_TOP], FWD, [
         ring(0.000, 0.040, 0.050, dy=0.010),
@@ -149,14 +254,11 @@ segments = [
     ]),
     ("right_clavicle", "upper_torso", R_STERNUM, R_SHOULDER, UP, [
         ring(0.000, 0.03, 0.03, pole=True),
-        ring(0.020, 0.030, 0.028),
-        ring(0.050, 0.036, 0.032),
-        ring(0.075, 0.040, 0.036),
-        ring(0.095, 0.042, 0.038, tilt=-20),
-        ring(0.112, 0.040, 0.036, tilt=-40),
-    ]),
+        ring(0.020, 0.030, 0.028, phase=-90),
+        ring(0.045, 0.036, 0.025, dy=0.008, phase=-90),
+    ] + shoulder_rings()),
     ("right_upper_arm", "right_clavicle", R_SHOULDER, R_ELBOW, FWD, [
-        ring(0.010, 0.040, 0.042),
+        arm_top_ring(),
         ring(0.040, 0.036, 0.036),
         ring(0.080, 0.032, 0.032),
         ring(0.120, 0.030, 0.030),
@@ -190,8 +292,8 @@ segments = [
         ring(0.074, 0.050, 0.052, tilt=HIP_TILT),
     ]),
     ("right_thigh", "right_hip", R_HIP, R_KNEE, FWD, [
-        ring(0.035, 0.055, 0.057),
-        ring(0.070, 0.050, 0.053),
+        ring(0.042, 0.055, 0.057),
+        ring(0.075, 0.050, 0.053),
         ring(0.120, 0.045, 0.047),
         ring(0.170, 0.040, 0.041),
         ring(0.210, 0.035, 0.035),
@@ -202,15 +304,12 @@ segments = [
         ring(0.060, 0.034, 0.036, dy=-0.005, squash=(0.8, 1.2)),
         ring(0.100, 0.032, 0.034, dy=-0.005, squash=(0.8, 1.2)),
         ring(0.150, 0.025, 0.026, dy=-0.002),
-        ring(0.195, 0.020, 0.021),
-        ring(0.225, 0.019, 0.020),
+        ring(0.190, 0.020, 0.021),
+        ring(0.215, 0.019, 0.020),
     ]),
-    ("right_foot", "right_shank", R_ANKLE, R_TOE, UP, [
-        ring(-0.025, 0.024, 0.024, dy=-0.020, tilt=-60),
-        ring(0.018, 0.026, 0.023, dy=-0.015),
-        ring(0.045, 0.028, 0.017, dy=-0.008),
-        ring(0.080, 0.029, 0.012, dy=-0.004),
-        ring(0.105, 0.026, 0.009, dy=-0.001),
+    ("right_foot", "right_shank", R_ANKLE, R_TOE, UP, ankle_rings() + [
+        ring(0.065, 0.0285, 0.0145, dy=-0.006),
+        ring(0.100, 0.027, 0.0095, dy=-0.0015),
         ring(0.118, 0.01, 0.01, pole=True),
     ]),
 ]

@@ -16,6 +16,7 @@ add_executable(human_unit_tests
   unit/shapes_test.cpp
   unit/subdivision_test.cpp
   unit/surface_checks_test.cpp
+  unit/chain_folds_test.cpp
   unit/posture_test.cpp
   unit/retarget_test.cpp
   unit/tessellate_test.cpp

@@ -259,13 +259,16 @@ SurfaceReport checkSurface(const Body& body, const Mesh& mesh, const SurfaceChec
 }
 
 std::string surfaceReportJson(const SurfaceReport& r, const Body& body) {
-  std::string out = "{\"components\": " + std::to_string(r.components) +
-                    ", \"boundaryEdges\": " + std::to_string(r.boundaryEdges) +
-                    ", \"nonManifoldEdges\": " + std::to_string(r.nonManifoldEdges) +
-                    ", \"selfIntersections\": " + std::to_string(r.selfIntersections) +
-                    ", \"seamNormalJumpDeg\": " + formatNumber(r.seamNormalJumpDeg) +
-                    ", \"controlPointDistance\": " + formatNumber(r.controlPointDistance) +
-                    ", \"volume\": " + formatNumber(r.volume) + ", \"components_detail\": [";
+  std::string out =
+      "{\"components\": " + std::to_string(r.components) +
+      ", \"boundaryEdges\": " + std::to_string(r.boundaryEdges) +
+      ", \"nonManifoldEdges\": " + std::to_string(r.nonManifoldEdges) +
+      ", \"selfIntersections\": " + std::to_string(r.selfIntersections) +
+      ", \"seamNormalJumpDeg\": " + formatNumber(r.seamNormalJumpDeg) +
+      ", \"controlPointDistance\": " + formatNumber(r.controlPointDistance) +
+      ", \"volume\": " + formatNumber(r.volume) +
+      ", \"intersectionsWithinChains\": " + std::to_string(r.intersectionsWithinChains) +
+      ", \"components_detail\": [";
   for (size_t c = 0; c < r.componentList.size(); ++c) {
     const SurfaceComponent& k = r.componentList[c];
     out += std::string(c ? ", " : "") + "{\"triangles\": " + std::to_string(k.triangles) +
