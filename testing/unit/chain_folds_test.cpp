@@ -33,7 +33,7 @@ constexpr double kDeg = M_PI / 180;
 // ring, cut each other, and only there may a posture fold.
 constexpr double kShoulderFlexionHeld = 40 * kDeg;    // upper arm |rx|
 constexpr double kShoulderAbductionHeld = 90 * kDeg;  // upper arm |ry|
-constexpr double kHipFlexionHeld = 50 * kDeg;         // thigh |rx|
+constexpr double kHipFlexionHeld = 60 * kDeg;         // thigh |rx|
 
 struct Pose {
   std::string name;
