@@ -114,9 +114,9 @@ def fan_ring(f, origin, axis, u, d_in, d_out, w, inward, phase=0.0):
     """A ring in a bend of a chain, for a segment whose frame is f with its proximal joint at
     `origin` (world). The bend turns about a line through `axis` (world) along the segment's x;
     the ring lies in the half-plane leaving that line in the direction u (world), from d_in to
-    d_out away from it, and w to either side along it. Rings in such half-planes meet only on
-    the line, which lies outside them all, so the tube does not fold however sharp the bend.
-    The ring's +y points toward the line when `inward`, away from it otherwise."""
+    d_out away from it, and w to either side along it. Rings in such half-planes could meet only
+    on the line, which lies outside them all, so they cannot cut each other however sharp the
+    bend. The ring's +y points toward the line when `inward`, away from it otherwise."""
     a = in_frame(f, sub(axis, origin))
     uu = in_frame(f, u)
     v = [0, -uu[1], -uu[2]] if inward else [0, uu[1], uu[2]]
@@ -157,7 +157,10 @@ ARM_TOP = (0.010, 0.040, 0.042)  # the upper arm's first ring: tz, half-widths x
 # room for the arm to turn before its first ring meets the clavicle's. SHOULDER_TOP: the
 # shoulder's height above the clavicle's axis.
 SHOULDER_GAP, SHOULDER_IN0, SHOULDER_IN, SHOULDER_TOP, SHOULDER_P = 0.010, 0.010, 0.030, 0.036, 2.6
-SHOULDER_FAN = (0, 20, 40)  # degrees: the clavicle's rings in the bend
+# The clavicle's rings in the bend (degrees of its ~82): the last at 40, so that the arm can turn
+# 40 degrees forward and 90 sideways before its first ring meets them (beyond, the shoulder
+# needs standard shapes of its own).
+SHOULDER_FAN = (0, 20, 40)
 SHOULDER_AXIS = add(add(R_SHOULDER, mul(ARM[2], ARM_TOP[0])), mul(ARM[0], ARM_TOP[1] + SHOULDER_GAP))
 
 
@@ -168,6 +171,7 @@ def arm_top_ring():
 
 
 def shoulder_rings():
+    """The clavicle's rings in the bend, from the clavicle's own cross-section to 40 degrees."""
     u0 = CLAV[1]  # up, across the clavicle
     u1 = mul(ARM[0], -1)  # lateral, across the arm's first ring
     u1 = unit(sub(u1, mul(CLAV[0], dot(u1, CLAV[0]))))
@@ -185,7 +189,9 @@ def shoulder_rings():
 
 # The ankle: the shank's tube turns forward into the foot's about a line through the front of
 # the ankle along the shank's x, where the shin meets the instep; the heel is the bend's outer
-# side. The shank's last ring and the foot's first three fan about the line.
+# side. The foot's first three rings fan about the line, all of them the foot's, so that the fan
+# turns with the foot as a whole and the shank's last ring, above it, stays clear when the ankle
+# bends or rolls (the walk rolls the foot by 19 degrees).
 SHANK = frame(sub(R_ANKLE, R_KNEE), FWD)
 FOOT = frame(sub(R_TOE, R_ANKLE), UP)
 ANKLE_IN, ANKLE_FRONT, ANKLE_UP, HEEL_BACK, ANKLE_P = 0.016, 0.020, 0.003, 0.020, 2.8
@@ -194,6 +200,7 @@ ANKLE_AXIS = add(add(R_ANKLE, mul(SHANK[1], ANKLE_FRONT + ANKLE_IN)), mul(SHANK[
 
 
 def ankle_rings():
+    """The foot's rings in the bend, from across the shank (heel) to across the foot."""
     u0 = mul(SHANK[1], -1)  # backward, across the shank
     u1 = mul(FOOT[1], -1)  # down, across the foot
     u1 = unit(sub(u1, mul(SHANK[0], dot(u1, SHANK[0]))))
@@ -236,6 +243,8 @@ segments = [
         ring(0.099, 0.068, 0.040),
         ring(0.112, 0.05, 0.03, pole=True),
     ]),
+    # The neck's last ring stops short of the head's first: in one plane, a turn of the head
+    # would twist the band between them through itself.
     ("neck", "upper_torso", NECK, SKULL, FWD, [
         ring(-0.020, 0.03, 0.03, pole=True),
         ring(-0.008, 0.036, 0.034),
@@ -291,6 +300,8 @@ segments = [
         ring(0.062, 0.043, 0.043, tilt=HIP_TILT * 0.6),
         ring(0.074, 0.050, 0.052, tilt=HIP_TILT),
     ]),
+    # The thigh's first ring 9 cm below the hip joint leaves room for the hip's tilted last ring
+    # when the thigh swings forward (to 60 degrees without folding).
     ("right_thigh", "right_hip", R_HIP, R_KNEE, FWD, [
         ring(0.050, 0.055, 0.057),
         ring(0.080, 0.050, 0.053),
