@@ -1,8 +1,9 @@
-// The default figure's surface does not fold through itself within a chain (issue 10, "no
-// self-intersection in a chain"): at rest, in the range-of-motion postures of data/postures/rom
-// and in every tenth frame of the walk, with the figure's standard shapes applied, no two
-// triangles of one chain cross (the exact test of human info). Crossings between chains (tubes
-// pushed into each other at the waist, hips, shoulders and neck) are not counted here.
+// The default figure's surface does not fold through itself within a chain: at rest, in the
+// range-of-motion postures of data/postures/rom and in every tenth frame of the walk, with the
+// figure's standard shapes applied, no two triangles of one chain cross (the exact test of human
+// info), except at the two joints the default rings cannot hold far beyond rest (below).
+// Crossings between chains (tubes pushed into each other at the waist, hips, shoulders and
+// neck) are not counted here.
 #include <gtest/gtest.h>
 
 #include <algorithm>

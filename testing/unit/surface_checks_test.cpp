@@ -329,4 +329,8 @@ TEST(SurfaceChecks, DefaultFigureAtRestIsOneClosedTubePerChain) {
         "\"seamNormalJumpDeg\"", "\"controlPointDistance\"", "\"volume\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
+  // Crossing pairs within one chain, as human info --json gives them.
+  EXPECT_NE(json.find("\"intersectionsWithinChains\": " +
+                      std::to_string(r.intersectionsWithinChains) + ","),
+            std::string::npos);
 }
