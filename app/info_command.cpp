@@ -104,6 +104,8 @@ Json worstJson(const std::vector<PoseChecks>& frames) {
   w["nonManifoldEdges"] = Json::of(most([](const SurfaceReport& r) { return r.nonManifoldEdges; }));
   w["selfIntersections"] =
       Json::of(most([](const SurfaceReport& r) { return r.selfIntersections; }));
+  w["intersectionsWithinChains"] =
+      Json::of(most([](const SurfaceReport& r) { return r.intersectionsWithinChains; }));
   w["seamNormalJumpDeg"] =
       Json::of(most([](const SurfaceReport& r) { return r.seamNormalJumpDeg; }));
   if (!frames.front().seamMeasured) w["seamNormalJumpDeg"] = Json();
