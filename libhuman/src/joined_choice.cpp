@@ -1,6 +1,7 @@
 // How a candidate sleeve would cross the child's tube: the measure by which the planner chooses
 // where a child chain is cut (docs/junctions.md).
 #include <algorithm>
+#include <cmath>
 
 #include "human/triangle_intersection.h"
 #include "joined_internal.h"
@@ -27,11 +28,11 @@ struct Soup {
 
 int sleeveCrossings(const SleeveSurfaces& k, const TubeLayout& layout, const Mesh& tubes,
                     int childChain, double scale, int limit) {
-  // The sleeve's middle, coarsely: its rows near the seams touch the tubes they meet.
-  const int columns = 24, rows = 4;
+  // The sleeve, coarsely, but for its rows at the seams, which touch the tubes they meet.
+  const int columns = 24, rows = 5;
   Soup sleeve;
   for (int r = 0; r < rows; ++r) {
-    const double t = 0.2 + 0.6 * r / (rows - 1);
+    const double t = 0.1 + 0.8 * r / (rows - 1);
     for (int i = 0; i < columns; ++i) {
       sleeve.p.push_back(
           sleevePoint(sleeveColumn(k, static_cast<double>(i) / columns, scale), t).position);
@@ -44,11 +45,12 @@ int sleeveCrossings(const SleeveSurfaces& k, const TubeLayout& layout, const Mes
       sleeve.add(r * columns + i, (r + 1) * columns + i1, (r + 1) * columns + i);
     }
   }
-  // The child's tube for three bands past the first after the cut, every second sample.
+  // The child's tube for three bands past its cut ring (the ring's own row left out: the
+  // sleeve meets it there), every second sample.
   Soup tube;
   const int T = layout.T, cols = layout.cols(childChain);
-  const int first = (k.junction->ring + 1) * T;
-  const int last = std::min((k.junction->ring + 4) * T, layout.rows(childChain) - 2);
+  const int first = k.junction->ring * T + 1;
+  const int last = std::min((k.junction->ring + 3) * T, layout.rows(childChain) - 2);
   std::vector<int> rowAt;
   for (int row = first; row <= last; row += 2) {
     if (layout.poleRow(childChain, row)) break;
@@ -63,6 +65,33 @@ int sleeveCrossings(const SleeveSurfaces& k, const TubeLayout& layout, const Mes
       const int c1 = (c + 1) % n;
       tube.add(rowAt[r] + c, rowAt[r] + c1, rowAt[r + 1] + c1);
       tube.add(rowAt[r] + c, rowAt[r + 1] + c1, rowAt[r + 1] + c);
+    }
+  }
+  // The parent's tube, every second sample, but for the part the sleeve replaces and the strip
+  // where it leaves (within half as wide again as the hole, or the band before an end cut).
+  const JunctionPort& port = k.junction->port;
+  const int parent = k.junction->parentChain;
+  const int prows = layout.rows(parent), pcols = layout.cols(parent);
+  auto away = [&](int row, int col) {
+    const double u = static_cast<double>(row) / T, v = static_cast<double>(col) / T;
+    if (port.kind == JunctionPort::End) return u < port.u - 1;
+    if (port.kind == JunctionPort::Start) return u > port.u + 1;
+    const double n = k.parent->points();
+    const double dv = std::remainder(v - port.v0, n) / (1.5 * port.rv);
+    const double du = (u - port.u0) / (1.5 * port.ru);
+    return dv * dv + du * du > 1;
+  };
+  for (int row = 2; row + 4 < prows; row += 2) {
+    for (int c = 0; c < pcols; c += 2) {
+      const int c1 = (c + 2) % pcols;
+      if (!away(row, c) || !away(row + 2, c) || !away(row, c1) || !away(row + 2, c1)) continue;
+      const int base = static_cast<int>(tube.p.size());
+      tube.p.push_back(tubes.positions[layout.vertex(parent, row, c)]);
+      tube.p.push_back(tubes.positions[layout.vertex(parent, row, c1)]);
+      tube.p.push_back(tubes.positions[layout.vertex(parent, row + 2, c1)]);
+      tube.p.push_back(tubes.positions[layout.vertex(parent, row + 2, c)]);
+      tube.add(base, base + 1, base + 2);
+      tube.add(base, base + 2, base + 3);
     }
   }
   // Only the tube's triangles within the sleeve's box can cross it.

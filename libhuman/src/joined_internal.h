@@ -79,8 +79,9 @@ SleeveColumn sleeveColumn(const SleeveSurfaces& k, double s, double scale);
 /// The sleeve's point of a column at t, with d/ds in dv and d/dt in du.
 PatchSample sleevePoint(const SleeveColumn& col, double t);
 
-/// How often a sleeve, coarsely tessellated, crosses itself or the first bands of the child's
-/// tube past its cut (the tubes as Tessellator made them): 0 for a sleeve that does not fold.
+/// How often a sleeve, coarsely tessellated, crosses itself, the first bands of the child's
+/// tube past its cut, or the parent's tube away from where it leaves it (the tubes as
+/// Tessellator made them): 0 for a sleeve that does not fold.
 /// Counting stops at `limit`.
 int sleeveCrossings(const SleeveSurfaces& k, const TubeLayout& layout, const Mesh& tubes,
                     int childChain, double scale, int limit);

@@ -181,7 +181,8 @@ int main(int argc, char** argv) {
       for (int f = 0; f < motion.frames; f += 10) {
         Body body = model;
         applyPosture(body, retarget.posture(f));
-        rows.push_back(check(body, "walk_cmu frame " + std::to_string(f)));
+        const std::string name = "walk_cmu frame " + std::to_string(f);
+        if (only.empty() || only == name) rows.push_back(check(body, name));
       }
     }
     std::printf(
