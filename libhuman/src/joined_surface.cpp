@@ -417,7 +417,10 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
       j.port.u = m - 2;
       plan.lastRing[k.parent] = m - 2;
     } else if (ps.closedStart() && k.nearest.x() < 1 && alone(false) &&
-               ps.points() == surfaces[k.child].points()) {
+               ps.points() == surfaces[k.child].points() &&
+               body.segment(plan.chains[k.parent].segments.front()).parent < 0) {
+      // (A parent's start is free only on the root chain: any other chain is cut there where
+      // it leaves its own parent.)
       j.port.kind = JunctionPort::Start;
       j.port.u = 1;
       plan.firstRing[k.parent] = 1;
