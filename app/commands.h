@@ -34,7 +34,7 @@ enum Exit { kOk = 0, kDifferent = 1, kBadInput = 2, kInternal = 3 };
 
 struct RenderArgs {
   PostureArgs postures;  ///< the model; --posture, or --bvh with --frames, --bvh-map, --fit
-  human::Smoothing smoothing = human::Smoothing::Cardinal;
+  human::Smoothing smoothing = human::Smoothing::Joined;
   std::string output;  ///< may hold {frame}
   human::widgets::Draw draw = human::widgets::Draw::Surface;
   std::optional<std::array<double, 3>> background;  ///< none: the thesis's light green
@@ -53,7 +53,7 @@ int runRender(const RenderArgs& args);
 
 struct InfoArgs {
   PostureArgs postures;  ///< the model; --posture, or --bvh with --frames, --bvh-map, --fit
-  human::Smoothing smoothing = human::Smoothing::Cardinal;
+  human::Smoothing smoothing = human::Smoothing::Joined;
   int samples = 9;
   bool json = false;
   bool quiet = false;
@@ -91,7 +91,7 @@ struct EditArgs {
   std::string saveAs;  ///< where ctrl+s saves ("" is the model's own file)
   Size size;
   int samples = 9;
-  bool joined = false;  ///< --smoothing joined: the one closed surface
+  bool joined = true;  ///< --smoothing joined (the default): the one closed surface
   double dwell = 0.4;   ///< seconds the button is held on a menu item to choose it
   std::string play, record, screenshot;
   bool exitAfterPlay = false;
@@ -103,7 +103,7 @@ int runEdit(const EditArgs& args);
 
 struct ExportArgs {
   PostureArgs postures;
-  human::Smoothing smoothing = human::Smoothing::Cardinal;
+  human::Smoothing smoothing = human::Smoothing::Joined;
   std::string output;  ///< .obj, .stl, .ply, .vtp or .glb; may hold {frame}
   int samples = 9;
   bool quiet = false;

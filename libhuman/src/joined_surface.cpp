@@ -249,6 +249,22 @@ Eigen::Vector2d nearestOnTube(const ChainSurface& s, const joined::TubeLayout& l
       }
     }
   }
+  // Gauss-Newton steps to the nearest point itself, so that it moves smoothly with q (a grid
+  // search alone would jump from sample to sample as the body moves).
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const PatchSample x = s.at(at.x(), at.y());
+    Eigen::Matrix2d jtj;
+    jtj << x.du.dot(x.du), x.du.dot(x.dv), x.dv.dot(x.du), x.dv.dot(x.dv);
+    const Eigen::Vector3d r = x.position - q;
+    const Eigen::Vector2d g(x.du.dot(r), x.dv.dot(r));
+    if (std::abs(jtj.determinant()) < 1e-30) break;
+    Eigen::Vector2d step = -jtj.inverse() * g;
+    // Stay near the seed: a step of more than a sample is not to be trusted.
+    if (step.norm() > h) step *= h / step.norm();
+    at += step;
+    at.x() = std::clamp(at.x(), 0.0, uMax);
+    if (step.norm() < 1e-12) break;
+  }
   at.y() = std::fmod(at.y() + s.points(), static_cast<double>(s.points()));
   return at;
 }
@@ -297,9 +313,9 @@ void ringCentre(const Body& body, const std::vector<Eigen::Isometry3d>& world, c
 
 // The phase that pairs the port's loop with the child's ring with the least twist: `steps`
 // phases a period apart / steps, each pairing the child's ring points with the port's loop
-// sampled at the same spacing.
+// sampled at the same spacing; with `smooth`, refined between the steps.
 double bestPhase(const joined::SleeveSurfaces& k, JunctionPort port, int columns, int steps,
-                 double period) {
+                 double period, bool smooth) {
   std::vector<Eigen::Vector3d> c(columns), p(steps);
   Eigen::Vector3d cm = Eigen::Vector3d::Zero(), pm = Eigen::Vector3d::Zero();
   for (int i = 0; i < columns; ++i) {
@@ -326,7 +342,21 @@ double bestPhase(const joined::SleeveSurfaces& k, JunctionPort port, int columns
       bestQ = q;
     }
   }
-  return period * bestQ / steps;
+  // Between the best start and its neighbours, the minimum of the parabola through their three
+  // errors: the phase then turns smoothly as the body moves, not a step at a time.
+  auto error = [&](int q) {
+    q = ((q % steps) + steps) % steps;
+    double e = 0;
+    for (int i = 0; i < columns; ++i) {
+      e += ((p[(q + i * stride) % steps] - pm) - (c[i] - cm)).squaredNorm();
+    }
+    return e;
+  };
+  const double e0 = error(bestQ - 1), e1 = error(bestQ), e2 = error(bestQ + 1);
+  const double curvature = e0 - 2 * e1 + e2;
+  double offset = curvature > 1e-300 ? 0.5 * (e0 - e2) / curvature : 0;
+  offset = std::clamp(offset, -0.5, 0.5);
+  return period * (bestQ + (smooth ? offset : 0.0)) / steps;
 }
 
 }  // namespace
@@ -507,8 +537,9 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
     const joined::SleeveSurfaces k{&surfaces[j.parentChain], &surfaces[j.childChain], &j};
     const int columns = surfaces[j.childChain].points() * (options.samples - 1);
     j.port.phase = j.port.kind == JunctionPort::Hole
-                       ? bestPhase(k, j.port, columns, 2 * columns, 2 * M_PI)
-                       : bestPhase(k, j.port, columns, columns, surfaces[j.parentChain].points());
+                       ? bestPhase(k, j.port, columns, 2 * columns, 2 * M_PI, true)
+                       : bestPhase(k, j.port, columns, columns, surfaces[j.parentChain].points(),
+                                   false);  // an end cut's loop starts at a sample of its row
     return joined::sleeveCrossings(k, layout, tubes, j.childChain, options.tangentScale, limit);
   };
   for (size_t i = 0; i < plan.junctions.size(); ++i) {

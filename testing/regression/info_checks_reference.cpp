@@ -14,6 +14,7 @@
 
 #include "human/bvh.h"
 #include "human/io.h"
+#include "human/joined_surface.h"
 #include "human/posture.h"
 #include "human/retarget.h"
 #include "human/shapes.h"
@@ -60,10 +61,10 @@ void compare(const Json& got, const SurfaceReport& want, const std::string& wher
   }
 }
 
+// What human info measures by default: the joined surface (human/joined_surface.h).
 SurfaceReport reference(Body body, const std::vector<JointShapes>& shapes) {
   applyJointShapes(body, shapes);
-  Tessellator tess(9);
-  return checkSurface(body, tess.build(body));
+  return checkJoinedSurface(body, joinedSurface(body));
 }
 
 }  // namespace

@@ -105,7 +105,9 @@ TEST(ChainFolds, DefaultFigureFoldsWithinNoChainOverTheRangeOfMotion) {
       const int sb = std::max(mesh.segment[va], mesh.segment[vb]);
       ++within[{sa, sb}];
     }
-    for (const auto& [segs, count] : within) {
+    for (const auto& entry : within) {
+      const std::pair<int, int>& segs = entry.first;  // not a structured binding: a lambda uses it
+      const int count = entry.second;
       const bool atJoint = std::any_of(allowed.begin(), allowed.end(), [&](const auto& j) {
         const int lo = std::min(j.first, j.second), hi = std::max(j.first, j.second);
         return (segs.first == lo || segs.first == hi) && (segs.second == lo || segs.second == hi);
