@@ -21,9 +21,11 @@ add_executable(human_modeller_tests modeller_test.cpp key_bindings_test.cpp rigi
 target_link_libraries(human_modeller_tests PRIVATE human_interaction_harness GTest::gtest_main)
 include(GoogleTest)
 # An empty DISPLAY: the tests start their own Xvfb even on a desktop, so that the images are
-# llvmpipe's everywhere, as the baselines are.
+# llvmpipe's everywhere, as the baselines are. The limit is for the sanitizer build, where each
+# RigidMotion test (two windows, every event twice, 2,000 picks each time) takes 4-5 minutes
+# on two cores (15-20 s in Release).
 gtest_discover_tests(human_modeller_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS "interaction" TIMEOUT 300 ENVIRONMENT "DISPLAY=")
+                     PROPERTIES LABELS "interaction" TIMEOUT 900 ENVIRONMENT "DISPLAY=")
 
 # The strips, the HELP screen, the menus and the tables as pure functions: no X server.
 add_executable(human_modeller_text_tests status_text_test.cpp)

@@ -64,13 +64,16 @@ class RigidMotion : public ::testing::Test {
     return c.error;
   }
 
-  // Picks every 8 pixels over each view.
+  // Picks every 16 pixels over each view (about 2,000 picks: few enough for the sanitizer
+  // build's five-minute limit).
   static std::vector<Pick> picks(hw::Modeller& m) {
     std::vector<Pick> out;
     for (View v : kViews) {
       const double* vp = m.layout().renderer(v)->GetViewport();
-      for (int y = static_cast<int>(vp[1] * ht::kHeight) + 4; y < vp[3] * ht::kHeight - 4; y += 8) {
-        for (int x = static_cast<int>(vp[0] * ht::kWidth) + 4; x < vp[2] * ht::kWidth - 4; x += 8) {
+      for (int y = static_cast<int>(vp[1] * ht::kHeight) + 4; y < vp[3] * ht::kHeight - 4;
+           y += 16) {
+        for (int x = static_cast<int>(vp[0] * ht::kWidth) + 4; x < vp[2] * ht::kWidth - 4;
+             x += 16) {
           Pick p{v, Eigen::Vector2d(x, y), {}, {}};
           p.what = m.picker().pick(v, x, y, &p.at);
           out.push_back(p);
@@ -188,7 +191,7 @@ TEST_F(RigidMotion, MoveObjectAndItsUndoDrawnByMatrixLookAsWrittenAnew) {
   // At full detail: the shaded surface in every view over its grid.
   EXPECT_LT(imageDifference("move_object"), 1.0);
   expectSameBounds();
-  EXPECT_GT(expectSamePicks(), 150);
+  EXPECT_GT(expectSamePicks(), 60);
 
   // The end of the mode writes the data; its undo is rigid again and stays drawn by matrix
   // until a change that is not rigid (a turn of the right arm) writes both.
@@ -198,7 +201,7 @@ TEST_F(RigidMotion, MoveObjectAndItsUndoDrawnByMatrixLookAsWrittenAnew) {
   ASSERT_FALSE(isIdentity(matrix().scene().motion())) << "the undo moved the figure rigidly";
   EXPECT_TRUE(matrix().editor().body().root.matrix() == start.matrix());
   EXPECT_LT(imageDifference("undone"), 1.0);
-  EXPECT_GT(expectSamePicks(), 150);
+  EXPECT_GT(expectSamePicks(), 60);
 
   both([](hw::Modeller& m, ht::EventScript& e) {
     const ht::Places at(m);
@@ -212,7 +215,7 @@ TEST_F(RigidMotion, MoveObjectAndItsUndoDrawnByMatrixLookAsWrittenAnew) {
   });
   EXPECT_TRUE(isIdentity(matrix().scene().motion())) << "a limb's turn writes everything";
   EXPECT_LT(imageDifference("arm_turned"), 1.0);
-  EXPECT_GT(expectSamePicks(), 150);
+  EXPECT_GT(expectSamePicks(), 60);
 }
 
 }  // namespace
