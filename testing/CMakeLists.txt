@@ -99,3 +99,8 @@ endif()
 add_executable(surface_report bench/surface_report.cpp)
 target_link_libraries(surface_report PRIVATE human_core)
 target_compile_definitions(surface_report PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
+
+# The junction candidates side by side at the waist and the neck (docs/junctions.md).
+add_executable(junction_compare bench/junction_compare.cpp)
+target_link_libraries(junction_compare PRIVATE human_core)
+target_compile_definitions(junction_compare PRIVATE HUMAN_DATA_DIR="${HUMAN_DATA_DIR}")
