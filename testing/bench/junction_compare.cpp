@@ -460,6 +460,10 @@ int main(int argc, char** argv) {
       postures.push_back(argv[i]);
     }
   }
+  if (fine < 6 || fine > 65) {
+    std::fprintf(stderr, "--fine must be 6..65 (the tubes' check uses fine - 4)\n");
+    return 2;
+  }
   if (postures.empty()) {
     postures = {"rest", "trunk_flexion_035", "trunk_twist_035", "neck_turn_090"};
   }
