@@ -91,7 +91,7 @@ struct EditArgs {
   std::string saveAs;  ///< where ctrl+s saves ("" is the model's own file)
   Size size;
   int samples = 9;
-  bool joined = true;  ///< --smoothing joined (the default): the one closed surface
+  bool joined = false;  ///< --smoothing joined: the one closed surface
   double dwell = 0.4;   ///< seconds the button is held on a menu item to choose it
   std::string play, record, screenshot;
   bool exitAfterPlay = false;

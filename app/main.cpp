@@ -248,7 +248,7 @@ Command addEdit(CLI::App& app, const bool& verbose) {
           "cardinal (the seven tubes of the thesis) or joined (one closed surface, "
           "docs/junctions.md)")
       ->check(CLI::IsMember({"cardinal", "joined"}))
-      ->default_str("joined");
+      ->default_str("cardinal");
   editCmd->add_option("--dwell", edit.dwell, "Seconds to hold the button on a menu item")
       ->check(CLI::Range(0.05, 5.0))
       ->capture_default_str();
