@@ -16,6 +16,7 @@ add_library(human_core
   src/io.cpp
   src/joined_choice.cpp
   src/joined_mesh.cpp
+  src/joined_plan.cpp
   src/joined_surface.cpp
   src/mesh.cpp
   src/model_load.cpp
