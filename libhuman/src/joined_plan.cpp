@@ -170,149 +170,182 @@ JoinPlan planJunctions(const Body& body, const std::vector<Eigen::Isometry3d>& w
 
 namespace joined {
 
-JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
-              const JoinOptions& options, const Mesh& tubes, const JoinPlan* previous) {
-  JoinPlan plan;
-  plan.chains = body.chains();
-  const int nc = static_cast<int>(plan.chains.size());
-  std::vector<int> chainOf(body.size(), -1);
-  for (int c = 0; c < nc; ++c) {
-    for (int s : plan.chains[c].segments) chainOf[s] = c;
-    plan.firstRing.push_back(0);
-    plan.lastRing.push_back(static_cast<int>(plan.chains[c].rings.size()) - 1);
-  }
-  std::vector<ChainSurface> surfaces;
-  for (const Chain& c : plan.chains) surfaces.emplace_back(body, c, world);
-  const TubeLayout layout(body, plan.chains, options.samples);
+namespace {
 
-  std::vector<Candidate> candidates;
-  for (int c = 0; c < nc; ++c) {
-    const int parentSeg = body.segment(plan.chains[c].segments.front()).parent;
-    if (parentSeg < 0) continue;
-    const int p = chainOf[parentSeg];
-    const Chain& ch = plan.chains[c];
-    const int m = static_cast<int>(ch.rings.size());
-    Candidate k;
-    k.child = c;
-    k.parent = p;
-    k.branch = parentSeg;
-    for (int r = 1; r + 3 <= m && k.ring < 0; ++r) {
-      const auto& ref = ch.rings[r];
-      const Ring& ring = body.segment(ref.segment).rings[ref.ring];
-      if (ring.sx == 0 || ring.sy == 0) continue;
-      bool out = true;
-      for (size_t j = 0; j < ring.points.size() && out; ++j) {
-        out = !insideTube(layout, p, tubes, world[ref.segment] * ring.point(static_cast<int>(j)));
+// The planner's steps, sharing what each needs: the chains' surfaces and layout, the
+// candidates, and the room each hole has.
+class Planner {
+ public:
+  Planner(const Body& body, const std::vector<Eigen::Isometry3d>& world, const JoinOptions& options,
+          const Mesh& tubes, const JoinPlan* previous)
+      : body_(body),
+        world_(world),
+        o_(options),
+        tubes_(tubes),
+        previous_(previous),
+        layout_(body, body.chains(), options.samples) {}
+
+  JoinPlan run() {
+    plan_.chains = body_.chains();
+    for (const Chain& c : plan_.chains) {
+      surfaces_.emplace_back(body_, c, world_);
+      plan_.firstRing.push_back(0);
+      plan_.lastRing.push_back(static_cast<int>(c.rings.size()) - 1);
+    }
+    findCandidates();
+    choosePorts();
+    sizeHoles();
+    separate();
+    chooseCuts();
+    // The chosen rings may have moved the holes: separate them again, and pair the loops of
+    // those that shrank with their rings anew.
+    for (const size_t i : separate()) phaseOf(plan_.junctions[i], 0);
+    return std::move(plan_);
+  }
+
+ private:
+  // Per child chain: its first ring none of whose points lies inside the parent's tube.
+  void findCandidates() {
+    const int nc = static_cast<int>(plan_.chains.size());
+    std::vector<int> chainOf(body_.size(), -1);
+    for (int c = 0; c < nc; ++c) {
+      for (int s : plan_.chains[c].segments) chainOf[s] = c;
+    }
+    for (int c = 0; c < nc; ++c) {
+      const int parentSeg = body_.segment(plan_.chains[c].segments.front()).parent;
+      if (parentSeg < 0) continue;
+      const int p = chainOf[parentSeg];
+      const Chain& ch = plan_.chains[c];
+      const int m = static_cast<int>(ch.rings.size());
+      Candidate k;
+      k.child = c;
+      k.parent = p;
+      k.branch = parentSeg;
+      for (int r = 1; r + 3 <= m && k.ring < 0; ++r) {
+        const auto& ref = ch.rings[r];
+        const Ring& ring = body_.segment(ref.segment).rings[ref.ring];
+        if (ring.sx == 0 || ring.sy == 0) continue;
+        bool out = true;
+        for (size_t j = 0; j < ring.points.size() && out; ++j) {
+          out = !insideTube(layout_, p, tubes_,
+                            world_[ref.segment] * ring.point(static_cast<int>(j)));
+        }
+        if (out) k.ring = r;
       }
-      if (out) k.ring = r;
+      if (k.ring < 0) {
+        plan_.problems.push_back("chain of '" + body_.segment(ch.segments.front()).name +
+                                 "': no ring outside its parent's tube");
+        continue;
+      }
+      ringCentre(body_, world_, ch, k.ring, k.centre, k.radius);
+      k.nearest = nearestOnTube(surfaces_[p], layout_, p, tubes_, k.centre);
+      candidates_.push_back(k);
+      plan_.firstRing[c] = k.ring;
     }
-    if (k.ring < 0) {
-      plan.problems.push_back("chain of '" + body.segment(ch.segments.front()).name +
-                              "': no ring outside its parent's tube");
-      continue;
-    }
-    ringCentre(body, world, ch, k.ring, k.centre, k.radius);
-    k.nearest = nearestOnTube(surfaces[p], layout, p, tubes, k.centre);
-    candidates.push_back(k);
-    plan.firstRing[c] = k.ring;
   }
 
   // A child that leaves through a capped end of its parent, alone, takes that end; the rest
   // leave through holes.
-  std::vector<size_t> candidateOf;  // per junction
-  for (const Candidate& k : candidates) {
-    const ChainSurface& ps = surfaces[k.parent];
-    const int m = ps.rings();
-    auto alone = [&](bool atEnd) {
-      int count = 0;
-      for (const Candidate& o : candidates) {
-        if (o.parent != k.parent) continue;
-        if (atEnd ? o.nearest.x() > m - 2 : o.nearest.x() < 1) ++count;
+  void choosePorts() {
+    for (const Candidate& k : candidates_) {
+      const ChainSurface& ps = surfaces_[k.parent];
+      const int m = ps.rings();
+      auto alone = [&](bool atEnd) {
+        int count = 0;
+        for (const Candidate& o : candidates_) {
+          if (o.parent != k.parent) continue;
+          if (atEnd ? o.nearest.x() > m - 2 : o.nearest.x() < 1) ++count;
+        }
+        return count == 1;
+      };
+      Junction j;
+      j.parentChain = k.parent;
+      j.childChain = k.child;
+      j.branchSegment = k.branch;
+      j.ring = k.ring;
+      j.port.chain = k.parent;
+      if (ps.closedEnd() && k.nearest.x() > m - 2 && alone(true) &&
+          ps.points() == surfaces_[k.child].points()) {
+        j.port.kind = JunctionPort::End;
+        j.port.u = m - 2;
+        plan_.lastRing[k.parent] = m - 2;
+      } else if (ps.closedStart() && k.nearest.x() < 1 && alone(false) &&
+                 ps.points() == surfaces_[k.child].points() &&
+                 body_.segment(plan_.chains[k.parent].segments.front()).parent < 0) {
+        // (A parent's start is free only on the root chain: any other chain is cut there
+        // where it leaves its own parent.)
+        j.port.kind = JunctionPort::Start;
+        j.port.u = 1;
+        plan_.firstRing[k.parent] = 1;
+      } else {
+        j.port.kind = JunctionPort::Hole;
       }
-      return count == 1;
-    };
-    Junction j;
-    j.parentChain = k.parent;
-    j.childChain = k.child;
-    j.branchSegment = k.branch;
-    j.ring = k.ring;
-    j.port.chain = k.parent;
-    if (ps.closedEnd() && k.nearest.x() > m - 2 && alone(true) &&
-        ps.points() == surfaces[k.child].points()) {
-      j.port.kind = JunctionPort::End;
-      j.port.u = m - 2;
-      plan.lastRing[k.parent] = m - 2;
-    } else if (ps.closedStart() && k.nearest.x() < 1 && alone(false) &&
-               ps.points() == surfaces[k.child].points() &&
-               body.segment(plan.chains[k.parent].segments.front()).parent < 0) {
-      // (A parent's start is free only on the root chain: any other chain is cut there where
-      // it leaves its own parent.)
-      j.port.kind = JunctionPort::Start;
-      j.port.u = 1;
-      plan.firstRing[k.parent] = 1;
-    } else {
-      j.port.kind = JunctionPort::Hole;
+      plan_.junctions.push_back(j);
+      candidateOf_.push_back(&k - candidates_.data());
     }
-    plan.junctions.push_back(j);
-    candidateOf.push_back(&k - candidates.data());
+    cap_.assign(plan_.junctions.size(), Eigen::Vector2d(1e9, 1e9));
   }
 
   // A hole around where the ring's centre is nearest the parent, as wide as the ring and the
   // fillet, clear of the parent's cuts and poles, within the room the other holes leave.
   // The mesher removes the cells a hole grown by 2 % touches; the cells next to a cut or a
   // pole stay.
-  const double margin = 1.0 / (options.samples - 1) + 0.03, grow = 1.02;
-  std::vector<Eigen::Vector2d> cap(plan.junctions.size(), Eigen::Vector2d(1e9, 1e9));
-  auto sizeHole = [&](Junction& j, size_t index, const Eigen::Vector2d& nearest, double radius) {
-    const ChainSurface& ps = surfaces[j.parentChain];
+  bool sizeHole(Junction& j, size_t index, const Eigen::Vector2d& nearest, double radius) const {
+    const ChainSurface& ps = surfaces_[j.parentChain];
     j.port.u0 = nearest.x();
     j.port.v0 = nearest.y();
     const PatchSample x = ps.at(j.port.u0, j.port.v0);
-    const double r = radius * (1 + options.fillet);
-    const double lo = plan.firstRing[j.parentChain] + margin;
-    const double hi = plan.lastRing[j.parentChain] - margin;
+    const double r = radius * (1 + o_.fillet);
+    const double lo = plan_.firstRing[j.parentChain] + margin();
+    const double hi = plan_.lastRing[j.parentChain] - margin();
     if (hi - lo < 0.2) return false;
-    const Eigen::Vector2d& c = cap[index];
-    j.port.ru = std::min({r / std::max(x.du.norm(), 1e-9), (hi - lo) / (2 * grow), c.x()});
+    const Eigen::Vector2d& c = cap_[index];
+    j.port.ru = std::min({r / std::max(x.du.norm(), 1e-9), (hi - lo) / (2 * kGrow), c.x()});
     j.port.rv = std::min({r / std::max(x.dv.norm(), 1e-9), 0.4 * ps.points(), c.y()});
-    j.port.u0 = std::clamp(j.port.u0, lo + grow * j.port.ru, hi - grow * j.port.ru);
+    j.port.u0 = std::clamp(j.port.u0, lo + kGrow * j.port.ru, hi - kGrow * j.port.ru);
     return true;
-  };
-  std::vector<int> unsized;
-  for (size_t i = 0; i < plan.junctions.size(); ++i) {
-    Junction& j = plan.junctions[i];
-    if (j.port.kind != JunctionPort::Hole) continue;
-    const Candidate& k = candidates[candidateOf[i]];
-    if (!sizeHole(j, i, k.nearest, k.radius)) unsized.push_back(static_cast<int>(i));
   }
-  for (auto it = unsized.rbegin(); it != unsized.rend(); ++it) {
-    dropJunction(body, plan, *it, "its parent's tube has no room for a hole");
-    candidateOf.erase(candidateOf.begin() + *it);
-    cap.erase(cap.begin() + *it);
+  double margin() const { return 1.0 / (o_.samples - 1) + 0.03; }
+  static constexpr double kGrow = 1.02;
+
+  void sizeHoles() {
+    std::vector<int> unsized;
+    for (size_t i = 0; i < plan_.junctions.size(); ++i) {
+      Junction& j = plan_.junctions[i];
+      if (j.port.kind != JunctionPort::Hole) continue;
+      const Candidate& k = candidates_[candidateOf_[i]];
+      if (!sizeHole(j, i, k.nearest, k.radius)) unsized.push_back(static_cast<int>(i));
+    }
+    for (auto it = unsized.rbegin(); it != unsized.rend(); ++it) {
+      dropJunction(body_, plan_, *it, "its parent's tube has no room for a hole");
+      candidateOf_.erase(candidateOf_.begin() + *it);
+      cap_.erase(cap_.begin() + *it);
+    }
   }
 
   // Two holes in one tube shrink across the direction that separates their centres until
-  // they leave a gap of two samples; the room left is kept as a cap on each.
-  const double gap = 2.0 / (options.samples - 1);
-  auto separate = [&]() {
+  // they leave a gap of two samples; the room left is kept as a cap on each. Returns the
+  // holes that shrank.
+  std::vector<size_t> separate() {
+    const double gap = 2.0 / (o_.samples - 1);
     std::vector<size_t> shrunk;
-    for (size_t ia = 0; ia < plan.junctions.size(); ++ia) {
-      for (size_t ib = ia + 1; ib < plan.junctions.size(); ++ib) {
-        Junction &a = plan.junctions[ia], &b = plan.junctions[ib];
+    for (size_t ia = 0; ia < plan_.junctions.size(); ++ia) {
+      for (size_t ib = ia + 1; ib < plan_.junctions.size(); ++ib) {
+        Junction &a = plan_.junctions[ia], &b = plan_.junctions[ib];
         if (a.port.kind != JunctionPort::Hole || b.port.kind != JunctionPort::Hole ||
             a.parentChain != b.parentChain) {
           continue;
         }
-        const double n = surfaces[a.parentChain].points();
+        const double n = surfaces_[a.parentChain].points();
         double dv = std::abs(a.port.v0 - b.port.v0);
         dv = std::min(dv, n - dv);
         const double du = std::abs(a.port.u0 - b.port.u0);
         const bool alongV = dv >= du;
-        const double room = std::max(((alongV ? dv : du) - gap) / (2 * grow), 0.02);
+        const double room = std::max(((alongV ? dv : du) - gap) / (2 * kGrow), 0.02);
         for (const size_t i : {ia, ib}) {
-          Junction& x = plan.junctions[i];
+          Junction& x = plan_.junctions[i];
           double& r = alongV ? x.port.rv : x.port.ru;
-          double& c = alongV ? cap[i].y() : cap[i].x();
+          double& c = alongV ? cap_[i].y() : cap_[i].x();
           c = std::min(c, room);
           if (r > room) {
             r = room;
@@ -322,32 +355,60 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
       }
     }
     return shrunk;
-  };
-  separate();
+  }
+
+  // Pairs the junction's loop with its ring; returns how often its sleeve crosses (up to
+  // `limit`).
+  int phaseOf(Junction& j, int limit) const {
+    const joined::SleeveSurfaces k{&surfaces_[j.parentChain], &surfaces_[j.childChain], &j};
+    const int columns = surfaces_[j.childChain].points() * (o_.samples - 1);
+    j.port.phase = j.port.kind == JunctionPort::Hole
+                       ? bestPhase(k, j.port, columns, 2 * columns, 2 * M_PI, true)
+                       : bestPhase(k, j.port, columns, columns, surfaces_[j.parentChain].points(),
+                                   false);  // an end cut's loop starts at a sample of its row
+    return joined::sleeveCrossings(k, layout_, tubes_, j.childChain, o_.tangentScale, limit);
+  }
 
   // Of the child's first rings outside its parent, the sleeve runs to the first one whose
   // sleeve neither folds nor crosses the child's tube (a child that runs along its parent
   // before it leaves it, as a clavicle over the torso, is cut where it has left), else to the
   // one with the fewest crossings.
-  auto phaseOf = [&](Junction& j, int limit) {
-    const joined::SleeveSurfaces k{&surfaces[j.parentChain], &surfaces[j.childChain], &j};
-    const int columns = surfaces[j.childChain].points() * (options.samples - 1);
-    j.port.phase = j.port.kind == JunctionPort::Hole
-                       ? bestPhase(k, j.port, columns, 2 * columns, 2 * M_PI, true)
-                       : bestPhase(k, j.port, columns, columns, surfaces[j.parentChain].points(),
-                                   false);  // an end cut's loop starts at a sample of its row
-    return joined::sleeveCrossings(k, layout, tubes, j.childChain, options.tangentScale, limit);
-  };
-  for (size_t i = 0; i < plan.junctions.size(); ++i) {
-    Junction& j = plan.junctions[i];
-    const int m = static_cast<int>(plan.chains[j.childChain].rings.size());
-    Junction best = j;
-    int fewest = std::numeric_limits<int>::max();
-    // The ring the previous plan cut this child at is tried first: a surface made posture
-    // after posture keeps its cut while that sleeve stays clear.
+  void chooseCuts() {
+    for (size_t i = 0; i < plan_.junctions.size(); ++i) {
+      Junction& j = plan_.junctions[i];
+      const int m = static_cast<int>(plan_.chains[j.childChain].rings.size());
+      Junction best = j;
+      int fewest = std::numeric_limits<int>::max();
+      for (const int r : cutsToTry(j, m)) {
+        if (fewest == 0) break;
+        Junction t = j;
+        t.ring = r;
+        if (t.port.kind == JunctionPort::Hole && r != j.ring) {
+          Eigen::Vector3d centre;
+          double radius;
+          ringCentre(body_, world_, plan_.chains[j.childChain], r, centre, radius);
+          const Eigen::Vector2d nearest =
+              nearestOnTube(surfaces_[j.parentChain], layout_, j.parentChain, tubes_, centre);
+          if (!sizeHole(t, i, nearest, radius)) continue;
+        }
+        const int crossings = phaseOf(t, fewest);
+        if (crossings < fewest) {
+          fewest = crossings;
+          best = t;
+        }
+      }
+      j = best;
+      plan_.firstRing[j.childChain] = j.ring;
+    }
+  }
+
+  // The rings to try, in order: the one the previous plan cut this child at first (a surface
+  // made posture after posture keeps its cut while that sleeve stays clear), then up to four
+  // from the first outside the parent.
+  std::vector<int> cutsToTry(const Junction& j, int m) const {
     std::vector<int> rings;
-    if (previous) {
-      for (const Junction& o : previous->junctions) {
+    if (previous_) {
+      for (const Junction& o : previous_->junctions) {
         if (o.childChain == j.childChain && o.ring > j.ring && o.ring <= j.ring + 3 &&
             o.ring <= m - 3) {
           rings.push_back(o.ring);
@@ -357,31 +418,27 @@ JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
     for (int r = j.ring; r <= std::min(j.ring + 3, m - 3); ++r) {
       if (std::find(rings.begin(), rings.end(), r) == rings.end()) rings.push_back(r);
     }
-    for (size_t c = 0; c < rings.size() && fewest > 0; ++c) {
-      const int r = rings[c];
-      Junction t = j;
-      t.ring = r;
-      if (t.port.kind == JunctionPort::Hole && r != j.ring) {
-        Eigen::Vector3d centre;
-        double radius;
-        ringCentre(body, world, plan.chains[j.childChain], r, centre, radius);
-        const Eigen::Vector2d nearest =
-            nearestOnTube(surfaces[j.parentChain], layout, j.parentChain, tubes, centre);
-        if (!sizeHole(t, i, nearest, radius)) continue;
-      }
-      const int crossings = phaseOf(t, fewest);
-      if (crossings < fewest) {
-        fewest = crossings;
-        best = t;
-      }
-    }
-    j = best;
-    plan.firstRing[j.childChain] = j.ring;
+    return rings;
   }
-  // The chosen rings may have moved the holes: separate them again, and pair the loops of
-  // those that shrank with their rings anew.
-  for (const size_t i : separate()) phaseOf(plan.junctions[i], 0);
-  return plan;
+
+  const Body& body_;
+  const std::vector<Eigen::Isometry3d>& world_;
+  JoinOptions o_;
+  const Mesh& tubes_;
+  const JoinPlan* previous_;
+  const TubeLayout layout_;
+  JoinPlan plan_;
+  std::vector<ChainSurface> surfaces_;
+  std::vector<Candidate> candidates_;
+  std::vector<size_t> candidateOf_;   // per junction
+  std::vector<Eigen::Vector2d> cap_;  // per junction: the room its hole has, (u, v)
+};
+
+}  // namespace
+
+JoinPlan plan(const Body& body, const std::vector<Eigen::Isometry3d>& world,
+              const JoinOptions& options, const Mesh& tubes, const JoinPlan* previous) {
+  return Planner(body, world, options, tubes, previous).run();
 }
 
 void dropJunction(const Body& body, JoinPlan& plan, int j, const std::string& why) {
