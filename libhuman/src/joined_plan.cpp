@@ -15,24 +15,32 @@ namespace human {
 
 namespace {
 
-// The domain point of a tube nearest to q: its nearest tessellation vertex, then a finer
-// search around it.
-Eigen::Vector2d nearestOnTube(const ChainSurface& s, const joined::TubeLayout& layout, int chain,
-                              const Mesh& tubes, const Eigen::Vector3d& q) {
+// The tube's tessellation vertex nearest to q, of every second row and column.
+int nearestVertex(const joined::TubeLayout& layout, int chain, const Mesh& tubes,
+                  const Eigen::Vector3d& q) {
   double best = std::numeric_limits<double>::infinity();
-  Eigen::Vector2d at(0, 0);
-  // Every second row and column: the finer search below spans a sample either way.
+  int at = layout.vertex(chain, 0, 0);
   for (int r = 0; r < layout.rows(chain); r += 2) {
     for (int k = 0; k < layout.cols(chain); k += 2) {
       const int v = layout.vertex(chain, r, k);
       const double d = (tubes.positions[v] - q).squaredNorm();
       if (d < best) {
         best = d;
-        at = tubes.uv[v];
+        at = v;
       }
       if (layout.poleRow(chain, r)) break;
     }
   }
+  return at;
+}
+
+// The domain point of a tube nearest to q: its nearest tessellation vertex, then a finer
+// search around it (which spans a sample either way).
+Eigen::Vector2d nearestOnTube(const ChainSurface& s, const joined::TubeLayout& layout, int chain,
+                              const Mesh& tubes, const Eigen::Vector3d& q) {
+  const int seed = nearestVertex(layout, chain, tubes, q);
+  double best = (tubes.positions[seed] - q).squaredNorm();
+  Eigen::Vector2d at = tubes.uv[seed];
   const Eigen::Vector2d c = at;
   const double h = 1.0 / layout.T, uMax = s.rings() - 1;
   for (int i = -4; i <= 4; ++i) {
@@ -68,19 +76,7 @@ Eigen::Vector2d nearestOnTube(const ChainSurface& s, const joined::TubeLayout& l
 // Whether q lies inside a tube: behind the tube's outward normal at its nearest vertex.
 bool insideTube(const joined::TubeLayout& layout, int chain, const Mesh& tubes,
                 const Eigen::Vector3d& q) {
-  double best = std::numeric_limits<double>::infinity();
-  int at = 0;
-  for (int r = 0; r < layout.rows(chain); r += 2) {
-    for (int k = 0; k < layout.cols(chain); k += 2) {
-      const int v = layout.vertex(chain, r, k);
-      const double d = (tubes.positions[v] - q).squaredNorm();
-      if (d < best) {
-        best = d;
-        at = v;
-      }
-      if (layout.poleRow(chain, r)) break;
-    }
-  }
+  const int at = nearestVertex(layout, chain, tubes, q);
   return (q - tubes.positions[at]).dot(tubes.normals[at]) < 0;
 }
 
