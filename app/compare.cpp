@@ -113,7 +113,7 @@ void renderImage(const CompareArgs& args, const Body& body, const std::vector<Su
                    " mm from the cardinal surface",
                distancesTo(*s[2].mesh, card, chains)};
   double top = 0;
-  for (double d : panels[1].distances) top = std::max(top, d);
+  for (double d : panels[1].values) top = std::max(top, d);
   o.distanceMax = top <= 10 ? std::max(1.0, std::ceil(top)) : 5 * std::ceil(top / 5);
   std::optional<widgets::PrivateXServer> xserver;
   if (widgets::PrivateXServer::needed()) {

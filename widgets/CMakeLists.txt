@@ -29,6 +29,7 @@ add_library(human_widgets
   src/mode_handlers.cpp
   src/modes.cpp
   src/navigation.cpp
+  src/panel_layout.cpp
   src/status_text.cpp
   src/frame_renderer.cpp
   src/grid.cpp

@@ -1,7 +1,12 @@
 #include "human/widgets/frame_renderer.h"
 
 #include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 
 #include <algorithm>
@@ -9,10 +14,13 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "grid.h"
+#include "panel_layout.h"
 #include "png_output.h"
 #include "polydata.h"
 #include "skeleton.h"
@@ -20,11 +28,62 @@
 #include "view_layout.h"
 
 namespace human::widgets {
+namespace {
+
+// The body's control points as white dots, depth-tested against the surface.
+vtkSmartPointer<vtkActor> controlPointActor(const human::Body& body) {
+  const auto world = body.worldTransforms();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts;
+  for (int s = 0; s < body.size(); ++s) {
+    for (const human::Ring& r : body.segment(s).rings) {
+      for (int j = 0; j < static_cast<int>(r.points.size()); ++j) {
+        const Eigen::Vector3d p = world[s] * r.point(j);
+        const vtkIdType id = points->InsertNextPoint(p.data());
+        verts->InsertNextCell(1, &id);
+      }
+    }
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(1, 1, 1);
+  actor->GetProperty()->SetPointSize(5);
+  actor->GetProperty()->RenderPointsAsSpheresOn();
+  return actor;
+}
+
+// A panel's surface, coloured by its values through `colours` when it has them.
+vtkSmartPointer<vtkActor> panelSurface(vtkPolyData* surface, const std::vector<double>& values,
+                                       vtkLookupTable* colours) {
+  vtkSmartPointer<vtkActor> actor = makeSurfaceActor(surface);
+  if (values.empty()) return actor;
+  vtkNew<vtkDoubleArray> d;
+  d->SetName("distance");
+  d->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t v = 0; v < values.size(); ++v) d->SetValue(v, values[v]);
+  surface->GetPointData()->SetScalars(d);
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  mapper->ScalarVisibilityOn();
+  mapper->SetScalarModeToUsePointData();
+  mapper->SetLookupTable(colours);
+  mapper->UseLookupTableScalarRangeOn();
+  actor->GetProperty()->SetColor(1, 1, 1);
+  return actor;
+}
+
+}  // namespace
 
 struct FrameRenderer::Impl {
   FrameOptions options;
   vtkSmartPointer<vtkRenderWindow> window;
-  std::unique_ptr<ViewLayout> layout;
+  std::unique_ptr<ViewLayout> layout;  // the thesis's layout, or
+  std::unique_ptr<PanelLayout> panels;
   vtkSmartPointer<vtkPolyData> surface, skeleton;
   vtkSmartPointer<vtkActor> surfaceActor, skeletonActor;
   // The grid, once a view: the views share its lines but colour it for their own camera.
@@ -73,6 +132,12 @@ FrameRenderer::FrameRenderer(const FrameOptions& options) : impl_(std::make_uniq
   d.options = options;
   const RenderOptions& r = options.render;
   d.window = offscreenWindow(r.width, r.height);
+  if (options.panels.count > 0) {
+    d.panels =
+        std::make_unique<PanelLayout>(d.window, options.panels.count, options.panels.colourBar);
+    if (options.background) d.panels->setBackground(*options.background);
+    return;
+  }
   d.layout = std::make_unique<ViewLayout>(d.window);
   if (r.four) {
     d.layout->layout(4);
@@ -95,14 +160,21 @@ FrameRenderer::FrameRenderer(const FrameOptions& options) : impl_(std::make_uniq
 FrameRenderer::~FrameRenderer() = default;
 
 void FrameRenderer::fitCameras(const double bounds[6]) {
-  impl_->layout->fitCameras(bounds);
+  if (impl_->panels) {
+    impl_->panels->fitCamera(bounds, impl_->options.render.view);
+  } else {
+    impl_->layout->fitCameras(bounds);
+  }
   impl_->fitted = true;
 }
 
-void FrameRenderer::setInfoText(const std::string& text) { impl_->layout->setInfoText(text); }
+void FrameRenderer::setInfoText(const std::string& text) {
+  if (impl_->layout) impl_->layout->setInfoText(text);
+}
 
 void FrameRenderer::show(const human::Body& body, const human::Mesh& mesh) {
   Impl& d = *impl_;
+  if (d.panels) throw std::logic_error("FrameRenderer::show: laid out as panels");
   if (!d.built) {
     d.build(body, mesh);
   } else {
@@ -120,6 +192,45 @@ void FrameRenderer::show(const human::Body& body, const human::Mesh& mesh) {
     fitCameras(bounds);
   }
   for (auto& [v, grid] : d.grids) colourGrid(grid, mesh, body, d.layout->camera(v));
+}
+
+void FrameRenderer::showPanels(const human::Body& body, const std::vector<FramePanel>& panels) {
+  Impl& d = *impl_;
+  if (!d.panels) throw std::logic_error("FrameRenderer::showPanels: not laid out as panels");
+  if (d.built) throw std::logic_error("FrameRenderer::showPanels: called twice");
+  const PanelOptions& o = d.options.panels;
+  if (static_cast<int>(panels.size()) != o.count) {
+    throw std::invalid_argument("FrameRenderer::showPanels: " + std::to_string(panels.size()) +
+                                " panels for " + std::to_string(o.count) + " viewports");
+  }
+  double bounds[6] = {1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
+  std::vector<vtkSmartPointer<vtkPolyData>> surfaces;
+  for (const FramePanel& p : panels) {
+    if (!p.mesh) throw std::invalid_argument("FrameRenderer::showPanels: a panel without a mesh");
+    if (!p.values.empty() && p.values.size() != p.mesh->positions.size()) {
+      throw std::invalid_argument("FrameRenderer::showPanels: one value per vertex");
+    }
+    surfaces.push_back(toPolyData(*p.mesh));
+    if (surfaces.back()->GetNumberOfPoints() == 0) continue;
+    const double* b = surfaces.back()->GetBounds();
+    for (int k = 0; k < 6; k += 2) {
+      bounds[k] = std::min(bounds[k], b[k]);
+      bounds[k + 1] = std::max(bounds[k + 1], b[k + 1]);
+    }
+  }
+  if (bounds[0] > bounds[1]) std::fill(bounds, bounds + 6, 0.0);
+  if (!d.fitted) fitCameras(bounds);
+
+  const double max = std::max(o.valueMax, 1e-9);
+  vtkSmartPointer<vtkLookupTable> colours = distanceColours(max);
+  vtkSmartPointer<vtkActor> dots = controlPointActor(body);
+  for (int k = 0; k < o.count; ++k) {
+    d.panels->setCaption(k, panels[k].caption);
+    d.panels->scene(k)->AddActor(panelSurface(surfaces[k], panels[k].values, colours));
+    if (o.controlPoints) d.panels->scene(k)->AddActor(dots);
+  }
+  if (o.colourBar) d.panels->showColourBar(colours, max, o.colourBarTitle);
+  d.built = true;
 }
 
 double FrameRenderer::renderFrames(int frames) {

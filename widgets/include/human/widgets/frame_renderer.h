@@ -1,11 +1,13 @@
 // Offscreen rendering of one frame after another into PNG files, with one render window kept
-// for the whole sequence (the batch rendering of `human render --bvh`).
+// for the whole sequence (the batch rendering of `human render --bvh`), in the thesis's layout or
+// as panels in a row (`human compare`).
 #pragma once
 
 #include <array>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "human/body.h"
 #include "human/mesh.h"
@@ -16,11 +18,30 @@ namespace human::widgets {
 /// What the views draw: the shaded surface, the grid of ring and meridian curves, or both.
 enum class Draw { Surface, Grid, Both };
 
+/// Panels in a row instead of the thesis's layout: each shows a mesh of its own with a caption
+/// strip over it, all through one camera that looks as `RenderOptions::view` and is fitted to
+/// every panel's mesh. Only surfaces are drawn, no skeleton or strip texts.
+struct PanelOptions {
+  int count = 0;           ///< 0: the thesis's layout
+  bool colourBar = false;  ///< a strip under the panels with the colour scale of their values
+  double valueMax = 10;    ///< the value at the dark end of the scale (whole numbers label best)
+  std::string colourBarTitle;
+  bool controlPoints = true;  ///< the body's control points as depth-tested white dots
+};
+
+/// One panel's content (FrameRenderer::showPanels).
+struct FramePanel {
+  const human::Mesh* mesh = nullptr;
+  std::string caption;         ///< one or more lines in the strip over the panel
+  std::vector<double> values;  ///< one per vertex, coloured skin (0) to blue (valueMax); or none
+};
+
 struct FrameOptions {
   RenderOptions render;  ///< layout, view, size, skeleton, strip texts
   Draw draw = Draw::Surface;
   /// A plain background colour (0..1) instead of the thesis's light green gradient.
   std::optional<std::array<double, 3>> background;
+  PanelOptions panels;
 };
 
 class FrameRenderer {
@@ -34,11 +55,17 @@ class FrameRenderer {
   /// Places the cameras around `bounds` (xmin, xmax, ...); without a call the cameras are
   /// fitted to the first frame shown.
   void fitCameras(const double bounds[6]);
+  /// The thesis layout's top strip (panels have none).
   void setInfoText(const std::string& text);
 
-  /// Shows the body and its mesh. The first call builds the scene; later calls update the
-  /// VTK data in place (rebuilding it only when the mesh's layout changed).
+  /// Shows the body and its mesh in the thesis's layout. The first call builds the scene; later
+  /// calls update the VTK data in place (rebuilding it only when the mesh's layout changed).
+  /// Throws std::logic_error with panels.
   void show(const human::Body& body, const human::Mesh& mesh);
+  /// Shows one mesh a panel and the body's control points, once (FrameOptions::panels). Throws
+  /// std::invalid_argument unless there are `count` panels, each with a mesh and no values or
+  /// one a vertex; std::logic_error in the thesis's layout or when called again.
+  void showPanels(const human::Body& body, const std::vector<FramePanel>& panels);
   /// Renders the current frame `frames` times without writing; returns the mean seconds.
   double renderFrames(int frames);
   /// Renders and writes the PNG atomically; throws OutputError when it cannot be written.

@@ -5,17 +5,14 @@
 #include <vector>
 
 #include "human/body.h"
-#include "human/mesh.h"
+#include "human/widgets/frame_renderer.h"
 #include "human/widgets/view.h"
 
 namespace human::widgets {
 
-/// One panel: a surface, its caption, and optionally a per-vertex distance (mm) to colour it.
-struct SideBySidePanel {
-  const human::Mesh* mesh = nullptr;
-  std::string caption;            ///< one or more lines at the top of the panel
-  std::vector<double> distances;  ///< empty: plain skin colour
-};
+/// One panel: a surface, its caption (one or more lines at the top of the panel), and
+/// optionally a per-vertex distance (mm) to colour it (empty: plain skin colour).
+using SideBySidePanel = FramePanel;
 
 struct SideBySideOptions {
   int width = 1500, height = 800;
@@ -25,9 +22,10 @@ struct SideBySideOptions {
   bool controlPoints = true;  ///< draw the body's control points as white dots
 };
 
-/// Renders the panels left to right, each in its own viewport with the same camera fitted to
-/// all of them, the control points as depth-tested white dots, and a colour bar when any panel
-/// has distances. Needs an X server; writes `path` atomically (throws OutputError).
+/// Renders the panels left to right with FrameRenderer's panels: each in its own viewport with
+/// the same camera fitted to all of them, the control points as depth-tested white dots, and a
+/// colour bar when any panel has distances. Needs an X server; writes `path` atomically (throws
+/// OutputError).
 void renderSideBySide(const human::Body& body, const std::vector<SideBySidePanel>& panels,
                       const SideBySideOptions& options, const std::string& path);
 
