@@ -3,6 +3,7 @@
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkNew.h>
+#include <vtkRenderWindowInteractor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,10 +19,20 @@ constexpr int kBoundaryPixels = 10;     // "at any boundary" of table 3-1
 }  // namespace
 
 std::optional<View> Navigation::viewAt(int x, int y) const {
+  vtkRenderWindowInteractor* interactor = layout_.window()->GetInteractor();
+  if (!interactor) return std::nullopt;
+  // VTK's hit test: the interactive renderer under the point, the last drawn first. Only the
+  // views' scene renderers are interactive (the backdrop, the strips, the overlays and the HUD
+  // with the menus and the slot bar are not), so over a slot bar or a menu it is the view
+  // underneath. Where no interactive renderer holds the point (the gaps between the views, the
+  // strips), FindPokedRenderer falls back to some interactive renderer: the point is then in no
+  // view, and the IsInViewport check turns that fallback into nullopt.
+  vtkRenderer* poked = interactor->FindPokedRenderer(x, y);
+  if (!poked || !poked->IsInViewport(x, y)) return std::nullopt;
   for (View v : layout_.views()) {
-    if (layout_.renderer(v)->IsInViewport(x, y)) return v;
+    if (layout_.renderer(v) == poked) return v;
   }
-  return std::nullopt;
+  return std::nullopt;  // an interactive renderer that is no view's
 }
 
 bool Navigation::atBoundary(int x, int y) const {

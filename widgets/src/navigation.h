@@ -18,7 +18,8 @@ class Navigation {
  public:
   explicit Navigation(ViewLayout& layout) : layout_(layout) {}
 
-  /// The view whose viewport holds display position (x, y), if any.
+  /// The view whose viewport holds display position (x, y), if any, found by the window
+  /// interactor's FindPokedRenderer; none in the gaps, on the strips and without an interactor.
   std::optional<View> viewAt(int x, int y) const;
   /// "At any boundary" of table 3-1: outside every view or within a few pixels of its edge.
   bool atBoundary(int x, int y) const;
