@@ -1,5 +1,6 @@
 // Checks of human_widgets that need no X server: the VTK data made from a mesh and a body, the
-// viewports of make_layout, and where each camera looks. Nothing here renders.
+// viewports of make_layout and of the panels, where each camera looks, and which view is under a
+// point. Nothing here renders.
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -10,6 +11,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRendererCollection.h>
 
 #include <Eigen/Core>
@@ -20,6 +22,8 @@
 #include "human/tessellate.h"
 #include "human/widgets/grid_colour.h"
 #include "human/widgets/view.h"
+#include "navigation.h"
+#include "panel_layout.h"
 #include "polydata.h"
 #include "skeleton.h"
 #include "view_layout.h"
@@ -240,6 +244,68 @@ TEST_F(LayoutTest, EveryViewShowsTheWholeBoxWithASmallMargin) {
     }
     EXPECT_GT(extent, 0.85) << hw::viewLabel(v) << ": the box should nearly fill the view";
   }
+}
+
+TEST_F(LayoutTest, NavigationFindsTheViewUnderAPointThroughTheWindowsInteractor) {
+  hw::ViewLayout layout(window);
+  layout.layout(4);
+  hw::Navigation nav(layout);
+  const double* vp = layout.renderer(View::Side)->GetViewport();
+  const int x = static_cast<int>((vp[0] + vp[2]) / 2 * 1280);
+  const int y = static_cast<int>((vp[1] + vp[3]) / 2 * 800);
+  EXPECT_FALSE(nav.viewAt(x, y).has_value()) << "no interactor, no hit test";
+  vtkNew<vtkRenderWindowInteractor> interactor;  // never initialized, so no X connection
+  interactor->SetRenderWindow(window);
+  EXPECT_EQ(nav.viewAt(x, y), View::Side);
+  const int gapX = static_cast<int>(std::lround(vp[0] * 1280)) - 1;
+  EXPECT_FALSE(nav.viewAt(gapX, y).has_value()) << "the gap left of SIDE";
+  EXPECT_FALSE(nav.viewAt(x, 3).has_value()) << "the help strip";
+}
+
+TEST_F(LayoutTest, PanelsSitInARowUnderTheirCaptionsAndShareOneCamera) {
+  window->SetSize(1500, 800);
+  hw::PanelLayout panels(window, 3, true);
+  ASSERT_EQ(panels.count(), 3);
+  // The backdrop, a caption strip and a scene a panel, and the colour bar's strip.
+  EXPECT_EQ(window->GetRenderers()->GetNumberOfItems(), 8);
+  const int captionH = 800 / 14, barH = 800 / 11;
+  for (int k = 0; k < 3; ++k) {
+    const double* vp = panels.scene(k)->GetViewport();
+    EXPECT_DOUBLE_EQ(vp[1], barH / 800.0) << "panel " << k << " stands on the colour bar";
+    EXPECT_DOUBLE_EQ(vp[3], (800 - captionH) / 800.0) << "panel " << k << " under its caption";
+    EXPECT_EQ(panels.scene(k)->GetActiveCamera(), panels.camera());
+    if (k > 0) {
+      const double* left = panels.scene(k - 1)->GetViewport();
+      EXPECT_NEAR((vp[0] - left[2]) * 1500, 2, 1e-9) << "2 pixels between panels";
+    }
+  }
+  EXPECT_EQ(panels.scene(0)->GetViewport()[0], 0);
+  EXPECT_EQ(panels.scene(2)->GetViewport()[2], 1);
+
+  const double b[6] = {-0.35, 0.35, -0.15, 0.2, 0, 1.75};
+  for (View v : {View::Front, View::Side, View::Top, View::Global}) {
+    panels.fitCamera(b, v);
+    EXPECT_EQ(panels.camera()->GetParallelProjection() != 0, v != View::Global);
+    double extent = 0;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner(b[k & 1 ? 1 : 0], b[k & 2 ? 3 : 2], b[k & 4 ? 5 : 4]);
+      const Eigen::Vector3d q = project(panels.camera(), aspectOf(panels.scene(1), window), corner);
+      EXPECT_LT(std::abs(q.x()), 1) << hw::viewLabel(v);
+      EXPECT_LT(std::abs(q.y()), 1) << hw::viewLabel(v);
+      EXPECT_GT(q.z(), -1) << hw::viewLabel(v);
+      EXPECT_LT(q.z(), 1) << hw::viewLabel(v);
+      extent = std::max({extent, std::abs(q.x()), std::abs(q.y())});
+    }
+    // GLOBAL's distance leaves room for the whole box at any turn, so it fills less.
+    EXPECT_GT(extent, v == View::Global ? 0.6 : 0.9) << hw::viewLabel(v);
+  }
+
+  vtkNew<vtkRenderWindow> plain;
+  plain->SetSize(900, 600);
+  hw::PanelLayout two(plain, 2, false);
+  EXPECT_EQ(two.scene(0)->GetViewport()[1], 0) << "no colour bar: the panels reach the bottom";
+  EXPECT_THROW(two.showColourBar(hw::distanceColours(10), 10, "mm"), std::logic_error);
+  EXPECT_THROW(hw::PanelLayout(plain, 0, false), std::invalid_argument);
 }
 
 TEST(UpdatePolyData, WritesPointsInPlaceWhileTheLayoutStaysAndRebuildsWhenItChanges) {
