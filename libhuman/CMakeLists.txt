@@ -6,6 +6,7 @@ add_library(human_core
   src/compare.cpp
   src/change.cpp
   src/editor.cpp
+  src/editor_standards.cpp
   src/grid.cpp
   src/bvh.cpp
   src/c_api.cpp
@@ -20,6 +21,7 @@ add_library(human_core
   src/joined_surface.cpp
   src/mesh.cpp
   src/model_load.cpp
+  src/model_save.cpp
   src/shapes.cpp
   src/shapes_io.cpp
   src/slots.cpp

@@ -15,6 +15,7 @@ add_executable(human_unit_tests
   unit/io_test.cpp
   unit/joined_surface_test.cpp
   unit/shapes_test.cpp
+  unit/standards_test.cpp
   unit/subdivision_test.cpp
   unit/surface_checks_test.cpp
   unit/chain_folds_test.cpp

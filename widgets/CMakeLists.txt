@@ -20,6 +20,7 @@ add_library(human_widgets
   src/key_bindings.cpp
   src/modeller.cpp
   src/modeller_actions.cpp
+  src/modeller_standards.cpp
   src/modeller_menu.cpp
   src/modeller_scene.cpp
   src/modeller_scene_grid.cpp

@@ -14,7 +14,7 @@
 
 namespace human {
 
-void writeFileKeepingBackup(const std::string& path, const std::string& text) {
+void keepBackup(const std::string& path) {
   struct stat st;
   if (::lstat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) {
     const std::string bak = path + ".bak";
@@ -33,6 +33,10 @@ void writeFileKeepingBackup(const std::string& path, const std::string& text) {
       writeFileAtomically(bak, old);
     }
   }
+}
+
+void writeFileKeepingBackup(const std::string& path, const std::string& text) {
+  keepBackup(path);
   writeFileAtomically(path, text);
 }
 

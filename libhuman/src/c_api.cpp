@@ -1,6 +1,7 @@
 // The C interface of thesis Appendix A (human/hdms.h) over libhuman. Every entry point catches
 // everything: nothing may unwind into C.
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -9,6 +10,7 @@
 #include "human/hdms.h"
 #include "human/io.h"
 #include "human/mesh_export.h"
+#include "human/model_load.h"
 #include "human/posture.h"
 #include "human/shapes.h"
 #include "human/tessellate.h"
@@ -108,7 +110,9 @@ int editRing(ringKey key, F edit) {
     int s, r;
     if (!ringOf(key, s, r)) return -1;
     const human::Segment& seg = g->body().segment(s);
-    if (seg.mirrorOf >= 0) {
+    // A mirror takes its rings from its source, unless standard shapes shape it: then its
+    // own standards take the edit (the Editor's edit of a shaped segment).
+    if (seg.mirrorOf >= 0 && g->doc.editor().jointsShaping(s).empty()) {
       return failWith("segment '" + seg.name + "' mirrors '" +
                           g->body().segment(seg.mirrorOf).name + "'; change that one",
                       -1);
@@ -201,13 +205,12 @@ int initHuman(const char* setup_file, const char* posture_file, const char* shap
                           "file itself as shape_file",
                       -1);
     }
-    Body body = human::loadBody(setup_file);
-    std::vector<human::JointShapes> shapes = human::loadBodyJointShapes(body, setup_file);
-    if (posture_file) human::applyPosture(body, human::loadPosture(posture_file));
-    if (!shapes.empty()) human::applyJointShapes(body, shapes);
-    body.validate();
+    // The one load of every program: a save that was interrupted is finished first.
+    human::LoadedModel m = human::loadModelWithShapes(setup_file, [&](Body& body, auto&) {
+      if (posture_file) human::applyPosture(body, human::loadPosture(posture_file));
+    });
     g = std::make_unique<State>(
-        human::Document(std::move(body), setup_file, setup_file, std::move(shapes)));
+        human::Document(std::move(m.body), setup_file, setup_file, std::move(m.shapes)));
     gError.clear();
     return 0;
   } catch (const std::exception& e) {
@@ -228,7 +231,16 @@ int saveHuman(const char* model_file) {
   try {
     if (!haveModel()) return -1;
     if (!model_file) return failWith("saveHuman needs a file name", -1);
-    g->doc.saveCopy(model_file);  // the references to standard shapes follow the copy
+    // Saved where it was read from, the document is saved (its standards with it); elsewhere
+    // a copy is, its references following it and its changed standards beside it.
+    const auto normal = [](const std::string& p) {
+      return std::filesystem::absolute(p).lexically_normal();
+    };
+    if (normal(model_file) == normal(g->doc.path())) {
+      g->doc.save();
+    } else {
+      g->doc.saveCopy(model_file);
+    }
     gError.clear();
     return 0;
   } catch (const std::exception& e) {
@@ -431,5 +443,7 @@ Object getTube(Jointid id) {
     return failWith(e.what(), static_cast<Object>(nullptr));
   }
 }
+
+int setTube(Jointid id) { return getTube(id) ? 0 : -1; }
 
 }  // extern "C"

@@ -1,75 +1,218 @@
 #include "human/document.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
 #include "human/io.h"
+#include "human/model_load.h"
+#include "human/model_save.h"
 #include "human/units.h"
 
 namespace human {
 namespace {
 
-std::string fileName(const std::string& path) {
-  return std::filesystem::path(path).filename().string();
+namespace fs = std::filesystem;
+
+std::string fileName(const std::string& path) { return fs::path(path).filename().string(); }
+
+std::string normal(const std::string& path) {
+  return fs::absolute(fs::path(path)).lexically_normal().string();
 }
 
-// "rx 80, parent_rz -10": a key as the status strip shows it (whole degrees where they are).
-std::string keyText(const JointShapes& js, const Eigen::VectorXd& key) {
-  std::string o;
-  for (int i = 0; i < key.size(); ++i) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%s%s %.6g", i ? ", " : "", toString(js.parameters[i]),
-                  degrees(key[i]) + 0.0);
-    o += b;
+// `file` as a reference from a model saved at `model`: relative to its folder where it can be.
+std::string referenceTo(const std::string& file, const std::string& model) {
+  const fs::path dir = fs::absolute(fs::path(model)).parent_path();
+  const fs::path rel = fs::path(normal(file)).lexically_relative(dir);
+  return rel.empty() ? normal(file) : rel.string();
+}
+
+// The first ring whose parameters or points differ by more than 1e-9, as a message.
+std::string firstDifference(const Body& a, const Body& b) {
+  if (a.size() != b.size()) return "the number of segments differs";
+  for (int i = 0; i < a.size(); ++i) {
+    const Segment &s = a.segment(i), &t = b.segment(i);
+    if (s.rings.size() != t.rings.size()) return "segment '" + s.name + "' has other rings";
+    if (std::abs(s.length - t.length) > 1e-9) return "segment '" + s.name + "' has another length";
+    for (size_t r = 0; r < s.rings.size(); ++r) {
+      const Ring &g = s.rings[r], &h = t.rings[r];
+      double d = std::max({std::abs(g.tz - h.tz), std::abs(g.tilt - h.tilt),
+                           std::abs(std::remainder(g.twist - h.twist, 2 * M_PI)),
+                           std::abs(g.sx - h.sx), std::abs(g.sy - h.sy)});
+      if (g.points.size() != h.points.size()) d = 1;
+      for (size_t j = 0; j < g.points.size() && d <= 1e-9; ++j) {
+        d = std::max(d, (g.points[j] - h.points[j]).cwiseAbs().maxCoeff());
+      }
+      if (d > 1e-9) {
+        return "ring " + std::to_string(r) + " of segment '" + s.name +
+               "' would come back otherwise";
+      }
+    }
   }
-  return o;
+  return "";
 }
 
-// The mirror image of a state is its own inverse (x and twist negated, points reversed), so
-// mirroring a mirrored joint's rings gives the state in the terms of the joint's file.
-std::vector<double> stateInFileTerms(const Body& body, const JointShapes& js) {
-  const std::vector<int> segs = js.segmentsIn(body);
-  std::vector<double> state = shapeStateOf(body, segs);
-  if (!js.mirrored) return state;
-  Body image = body;
-  setShapeState(image, segs, state, true);
-  return shapeStateOf(image, segs);
+// "right knee" for right_knee.shapes.json, "left knee" for the left joint reading it mirrored.
+std::string labelFor(const std::string& file, const std::string& child) {
+  if (file.empty()) return child;
+  std::string stem = fileName(file);
+  stem = stem.substr(0, stem.find('.'));
+  for (char& c : stem) c = c == '_' ? ' ' : c;
+  for (const auto& [side, other] : {std::pair<std::string, std::string>{"right", "left"},
+                                    std::pair<std::string, std::string>{"left", "right"}}) {
+    const size_t at = stem.find(side);
+    if (at != std::string::npos && child.find(other) != std::string::npos &&
+        child.find(side) == std::string::npos) {
+      return stem.replace(at, side.size(), other);
+    }
+  }
+  return stem;
 }
 
 }  // namespace
 
+// What one save writes: the model (refs naming where each joint's standards will be) and the
+// standard-shape files whose standards changed.
+struct Document::Plan {
+  std::string target;
+  std::vector<SaveFile> files;     // the model first
+  std::vector<std::string> homes;  // per joint: the file holding its standards after the save
+};
+
 Document::Document(Body body, std::string path, std::string sourcePath,
                    std::vector<JointShapes> jointShapes)
-    : editor_(std::move(body)),
-      path_(std::move(path)),
-      source_(std::move(sourcePath)),
-      shapes_(std::move(jointShapes)) {
-  if (!shapes_.empty()) editor_.setShapeHook(jointShapesHook(shapes_));
-  savedRevision_ = editor_.revision();
+    : editor_(std::move(body)), path_(std::move(path)), source_(std::move(sourcePath)) {
   // The model's references name the files, in the order loadBodyJointShapes() reads them.
   const std::vector<JointShapesRef>& refs = this->body().jointShapes;
   const std::string& model = this->sourcePath();
-  const std::string dir = std::filesystem::path(model).parent_path().string();
-  files_.assign(shapes_.size(), "");
-  for (size_t j = 0; j < shapes_.size() && refs.size() == shapes_.size(); ++j) {
+  const std::string dir = fs::path(model).parent_path().string();
+  const size_t n = jointShapes.size();
+  files_.assign(n, "");
+  fileNames_.resize(n);
+  for (size_t j = 0; j < n; ++j) {
+    fileNames_[j] = {jointShapes[j].child, jointShapes[j].parent};
+    if (refs.size() != n) continue;
     const JointShapesRef& ref = refs[j];
-    if (model.empty() || (!ref.joint.empty() && ref.joint != shapes_[j].child)) continue;
-    const std::filesystem::path file(ref.file);
-    files_[j] =
-        file.is_absolute() || dir.empty() ? ref.file : (std::filesystem::path(dir) / file).string();
+    if (model.empty() || (!ref.joint.empty() && ref.joint != jointShapes[j].child)) continue;
+    const fs::path file(ref.file);
+    files_[j] = file.is_absolute() || dir.empty() ? ref.file : (fs::path(dir) / file).string();
   }
+  // A file read by a joint under other names (the left knee reading the right knee's file)
+  // keeps the names it has: those of a joint that reads it as it is, or its own.
+  for (size_t j = 0; j < n; ++j) {
+    if (refs.size() != n || refs[j].joint.empty() || files_[j].empty()) continue;
+    bool found = false;
+    for (size_t i = 0; i < n && !found; ++i) {
+      if (refs[i].joint.empty() && files_[i] == files_[j]) {
+        fileNames_[j] = fileNames_[i];
+        found = true;
+      }
+    }
+    if (!found) {
+      try {
+        const JointShapes own = loadJointShapes(files_[j]);
+        fileNames_[j] = {own.child, own.parent};
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  // Joints that read one file share its standards: an edit of one side is the other's too.
+  std::vector<int> groups(n);
+  for (size_t j = 0; j < n; ++j) {
+    groups[j] = static_cast<int>(j);
+    for (size_t i = 0; i < j; ++i) {
+      if (!files_[j].empty() && files_[i] == files_[j]) {
+        groups[j] = groups[i];
+        break;
+      }
+    }
+  }
+  for (size_t j = 0; j < n; ++j) jointShapes[j].label = labelFor(files_[j], jointShapes[j].child);
+  editor_.setJointShapes(std::move(jointShapes), std::move(groups));
+  savedShapes_.resize(n);
+  for (size_t j = 0; j < n; ++j) savedShapes_[j] = shapesText(static_cast<int>(j));
+  savedState_ = editor_.historyState();
+}
+
+std::string Document::shapesText(int j) const {
+  // The file holds the standards in its own joint's terms, whichever joint uses it.
+  JointShapes onDisk = jointShapes()[j];
+  onDisk.child = fileNames_[j].first;
+  onDisk.parent = fileNames_[j].second;
+  onDisk.mirrored = false;
+  return formatJointShapes(onDisk);
+}
+
+bool Document::standardsChanged(int joint) const {
+  return joint >= 0 && joint < static_cast<int>(savedShapes_.size()) &&
+         shapesText(joint) != savedShapes_[joint];
+}
+
+Document::Plan Document::plan(const std::string& target) const {
+  Plan p;
+  p.target = target;
+  p.homes = files_;
+  const bool home = sourcePath().empty() || normal(target) == normal(sourcePath());
+  std::vector<SaveFile> shapes;
+  for (size_t j = 0; j < files_.size(); ++j) {
+    if (!standardsChanged(static_cast<int>(j))) continue;
+    if (files_[j].empty()) {
+      throw std::runtime_error("the standards of " + jointLabel(static_cast<int>(j)) +
+                               " changed, but the model names no file for them");
+    }
+    // One file for all the joints that read it, written once.
+    bool written = false;
+    for (size_t i = 0; i < j && !written; ++i) written = files_[i] == files_[j];
+    std::string to = files_[j];
+    if (!home) {
+      const fs::path t(target);
+      to = (t.parent_path() / (t.stem().string() + "." + fileName(files_[j]))).string();
+    }
+    for (size_t i = j; i < files_.size(); ++i) {
+      if (files_[i] == files_[j]) p.homes[i] = to;
+    }
+    if (!written) shapes.push_back({to, shapesText(static_cast<int>(j))});
+  }
+  Body model = body();
+  for (size_t j = 0; j < model.jointShapes.size() && j < p.homes.size(); ++j) {
+    if (!p.homes[j].empty()) model.jointShapes[j].file = referenceTo(p.homes[j], target);
+  }
+  if (p.homes.size() != model.jointShapes.size()) {
+    model = relocatedModel(body(), sourcePath().empty() ? target : sourcePath(), target);
+  }
+  p.files.push_back({target, formatBody(model)});
+  p.files.insert(p.files.end(), shapes.begin(), shapes.end());
+  return p;
+}
+
+void Document::write(const Plan& p) const {
+  saveTogether(p.files, [&](const FileReader& read) {
+    // What a later load gets: the files read back, loaded, posed by their own posture and
+    // shaped; it must be the body being edited.
+    LoadedModel back;
+    try {
+      back = loadModelWithShapes(p.target, nullptr, read);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("the files would not load again: ") + e.what());
+    }
+    const std::string why = firstDifference(back.body, body());
+    if (!why.empty()) throw std::runtime_error("the files would not give the model back: " + why);
+  });
 }
 
 void Document::save() {
   if (path_.empty()) throw std::runtime_error("no file to save to");
-  saveCopy(path_);
-  savedRevision_ = editor_.revision();
+  const Plan p = plan(path_);
+  write(p);
+  files_ = p.homes;
+  for (size_t j = 0; j < files_.size(); ++j) savedShapes_[j] = shapesText(static_cast<int>(j));
+  source_ = path_;
+  savedState_ = editor_.historyState();
 }
 
-void Document::saveCopy(const std::string& path) const {
-  saveBody(relocatedModel(body(), sourcePath().empty() ? path : sourcePath(), path), path);
-}
+void Document::saveCopy(const std::string& path) const { write(plan(path)); }
 
 std::vector<bool> Document::readableSlots(const std::string& dir, SlotKind kind, int count) {
   std::vector<bool> readable(static_cast<size_t>(std::max(0, count)), false);
@@ -83,7 +226,7 @@ std::vector<bool> Document::readableSlots(const std::string& dir, SlotKind kind,
   const int j = kind == SlotKind::Shape ? standardsJoint(segment) : -1;
   if (j < 0) return readable;
   // Past the standards an old shape-N.json still loads (loadSlot says so).
-  const size_t n = shapes_[j].standards.size();
+  const size_t n = jointShapes()[j].standards.size();
   for (size_t k = 0; k < readable.size(); ++k) readable[k] = k < n || readable[k];
   return readable;
 }
@@ -91,38 +234,25 @@ std::vector<bool> Document::readableSlots(const std::string& dir, SlotKind kind,
 int Document::standardsJoint(int segment) const {
   if (segment < 0 || segment >= body().size()) return -1;
   const std::string& name = body().segment(segment).name;
-  for (size_t j = 0; j < shapes_.size(); ++j) {
-    if (shapes_[j].child == name) return static_cast<int>(j);
+  for (size_t j = 0; j < jointShapes().size(); ++j) {
+    if (jointShapes()[j].child == name) return static_cast<int>(j);
   }
-  for (size_t j = 0; j < shapes_.size(); ++j) {
-    if (shapes_[j].parent == name) return static_cast<int>(j);
+  for (size_t j = 0; j < jointShapes().size(); ++j) {
+    if (jointShapes()[j].parent == name) return static_cast<int>(j);
   }
   return -1;
 }
 
 std::string Document::jointLabel(int j) const {
-  const JointShapes& js = shapes_[j];
-  if (files_[j].empty()) return js.child;
-  std::string stem = fileName(files_[j]);
-  stem = stem.substr(0, stem.find('.'));
-  for (char& c : stem) c = c == '_' ? ' ' : c;
-  // One file serves both sides: the left knee reads right_knee.shapes.json mirrored.
-  for (const auto& [side, other] : {std::pair<std::string, std::string>{"right", "left"},
-                                    std::pair<std::string, std::string>{"left", "right"}}) {
-    const size_t at = stem.find(side);
-    if (at != std::string::npos && js.child.find(other) != std::string::npos &&
-        js.child.find(side) == std::string::npos) {
-      return stem.replace(at, side.size(), other);
-    }
-  }
-  return stem;
+  const JointShapes& js = jointShapes()[j];
+  return js.label.empty() ? js.child : js.label;
 }
 
 std::string Document::slotLabel(const std::string& dir, SlotKind kind, int k, int segment) const {
   const int j = kind == SlotKind::Shape ? standardsJoint(segment) : -1;
   const std::string file = fileName(slotPath(dir, kind, k));
   if (j < 0) return file;
-  const JointShapes& js = shapes_[j];
+  const JointShapes& js = jointShapes()[j];
   const int n = static_cast<int>(js.standards.size());
   const std::string joint = jointLabel(j) + ": ";
   if (k < n) {
@@ -148,8 +278,9 @@ std::string Document::slotLabel(const std::string& dir, SlotKind kind, int k, in
 
 SlotResult Document::loadSlot(const std::string& dir, SlotKind kind, int k, int segment) {
   const int j = kind == SlotKind::Shape ? standardsJoint(segment) : -1;
-  if (j >= 0 && k >= 0 && k < static_cast<int>(shapes_[j].standards.size())) {
-    return loadStandard(j, k);
+  if (j >= 0 && k >= 0 && k < static_cast<int>(jointShapes()[j].standards.size())) {
+    if (!editor_.poseAtStandard(j, k)) return {false, "not loaded: " + editor_.message()};
+    return {true, "loaded " + editor_.standardsNote()};
   }
   const std::string path = slotPath(dir, kind, k);
   if (!slotReadable(path)) {
@@ -170,7 +301,7 @@ SlotResult Document::loadSlot(const std::string& dir, SlotKind kind, int k, int 
         notice = fileName(path) +
                  ": an old shape slot file; it loads as before, and a save into"
                  " slot " +
-                 std::to_string(shapes_[j].standards.size()) + " makes it a standard";
+                 std::to_string(jointShapes()[j].standards.size()) + " makes it a standard";
       }
     }
     if (!ok) return {false, "not loaded: " + editor_.message()};
@@ -204,102 +335,15 @@ SlotResult Document::saveSlot(const std::string& dir, SlotKind kind, int k, int 
 
 // --- SHAPE I/O at a joint with standard shapes ----------------------------------------------
 
-SlotResult Document::loadStandard(int j, int k) {
-  const JointShapes& js = shapes_[j];
-  const StandardShape& st = js.standards[k];
-  try {
-    const std::vector<int> segs = js.segmentsIn(body());  // parent, child
-    Body shaped = body();
-    setShapeState(shaped, segs, st.state, js.mirrored);
-    // The key in posture terms: a mirror image turns the other way about y and z.
-    const double flip = js.mirrored ? -1 : 1;
-    Eigen::Vector3d child = body().segment(segs[1]).pose, parent = body().segment(segs[0]).pose;
-    for (size_t i = 0; i < js.parameters.size(); ++i) {
-      switch (js.parameters[i]) {
-        case ShapeParameter::ChildRx:
-          child.x() = st.key[i];
-          break;
-        case ShapeParameter::ChildRy:
-          child.y() = flip * st.key[i];
-          break;
-        case ShapeParameter::ChildRz:
-          child.z() = flip * st.key[i];
-          break;
-        case ShapeParameter::ParentRz:
-          parent.z() = flip * st.key[i];
-          break;
-      }
-    }
-    editor_.begin("load " + jointLabel(j) + " standard " + std::to_string(k + 1));
-    bool clamped = editor_.setPose(segs[0], parent).clamped();
-    clamped = editor_.setPose(segs[1], child).clamped() || clamped;
-    // SHAPE has just reshaped the joint at the key; the standard's own rings make it exact.
-    if (!editor_.applyRings({{body().segment(segs[0]).name, shaped.segment(segs[0]).rings},
-                             {body().segment(segs[1]).name, shaped.segment(segs[1]).rings}})) {
-      const std::string why = editor_.message();
-      editor_.cancel();
-      return {false, "not loaded: " + why};
-    }
-    editor_.end();
-    return {true, "loaded standard " + std::to_string(k + 1) + ", posed at " + keyText(js, st.key) +
-                      (clamped ? " (clamped to the joint limits)" : "")};
-  } catch (const ModelError& e) {
-    return {false, std::string("not loaded: ") + e.what()};
-  }
-}
-
 SlotResult Document::saveStandard(int j, int k) {
-  const std::string& file = files_[j];
-  const std::string joint = jointLabel(j);
-  if (file.empty()) {
-    return {false, "not saved: the model has no file, so " + joint +
-                       "'s standard-shape file is not known"};
-  }
-  JointShapes next = shapes_[j];
-  const int n = static_cast<int>(next.standards.size());
+  const int n = static_cast<int>(jointShapes()[j].standards.size());
   if (k > n) {
-    return {false, "not saved: " + joint + " has " + std::to_string(n) + " standards; slot " +
-                       std::to_string(n) + " adds one"};
+    return {false, "not saved: " + jointLabel(j) + " has " + std::to_string(n) +
+                       " standards; slot " + std::to_string(n) + " adds one"};
   }
-  try {
-    checkJointShapesFit(next, body());
-    const std::vector<double> state = stateInFileTerms(body(), next);
-    int at = k;
-    if (k < n) {
-      next.standards[k].state = state;
-      next.prepare();
-    } else {
-      const Eigen::VectorXd key = next.orientationOf(body());
-      StandardShape added = next.interpolateStandard(key, keyText(next, key));
-      added.state = state;
-      next.addStandard(std::move(added));
-      for (at = 0; next.standards[at].key != key; ++at) {
-      }
-    }
-    // The file holds the standards in its own joint's terms, whichever joint uses it.
-    JointShapes onDisk = next;
-    if (!body().jointShapes[j].joint.empty()) {
-      const JointShapes own = loadJointShapes(file);
-      onDisk.child = own.child;
-      onDisk.parent = own.parent;
-    }
-    saveJointShapes(onDisk, file);
-    for (size_t i = 0; i < shapes_.size(); ++i) {
-      if (files_[i] != file) continue;
-      shapes_[i].standards = next.standards;
-      shapes_[i].prepare();
-    }
-    editor_.setShapeHook(jointShapesHook(shapes_));
-    // The slot's label already names the standard; the message says what happened to it.
-    const std::string into = " " + fileName(file);
-    if (k < n) return {true, "saved into" + into};
-    if (at < n) {
-      return {true, "same key as standard " + std::to_string(at + 1) + ": replaced it in" + into};
-    }
-    return {true, "added to" + into};
-  } catch (const std::exception& e) {
-    return {false, std::string("not saved: ") + e.what()};
-  }
+  const bool ok = k < n ? editor_.replaceStandard(j, k) : editor_.addStandardHere(j);
+  if (!ok) return {false, "not saved: " + editor_.message()};
+  return {true, editor_.standardsNote() + " (not saved yet)"};
 }
 
 }  // namespace human

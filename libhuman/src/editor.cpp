@@ -4,7 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "editor_internal.h"
 #include "human/tessellate.h"
 #include "human/units.h"
 
@@ -49,16 +51,28 @@ bool findChain(const Body& body, int segment, Chain& out, int& firstRing) {
 
 }  // namespace
 
-class Editor::Scope {
- public:
-  Scope(Editor& e, const std::string& label) : e_(e) { e_.begin(label); }
-  ~Scope() { e_.end(); }
-  Scope(const Scope&) = delete;
-  Scope& operator=(const Scope&) = delete;
-
- private:
-  Editor& e_;
-};
+std::optional<Ring> ringBetween(const Body& body, int segment, int a) {
+  Chain chain;
+  int first = 0;
+  if (!findChain(body, segment, chain, first)) return std::nullopt;
+  const Segment& s = body.segment(segment);
+  const std::vector<Eigen::Isometry3d> world = body.worldTransforms();
+  const ChainTable t = chainTable(body, chain, world);
+  const int ia = first + a;
+  const Ring &ra = s.rings[a], &rb = s.rings[a + 1];
+  Ring g;
+  g.tz = (ra.tz + rb.tz) / 2;
+  g.tilt = (ra.tilt + rb.tilt) / 2;
+  g.twist = wrapAngle(ra.twist + wrapAngle(rb.twist - ra.twist) / 2);
+  const Eigen::Affine3d toRing = (world[segment] * g.transform()).inverse();
+  for (int j = 0; j < t.points; ++j) {
+    const Eigen::Vector3d p = cardinalCurve(t.at(ia - 1, j), t.at(ia, j), t.at(ia + 1, j),
+                                            t.at(ia + 2, j), 0.5, body.tension);
+    const Eigen::Vector3d q = toRing * p;
+    g.points.emplace_back(q.x(), q.y());
+  }
+  return g;
+}
 
 Editor::Editor(Body body) : body_(std::move(body)) {}
 
@@ -71,6 +85,8 @@ void Editor::begin(const std::string& label) {
   snapshot_ = body_;
   label_ = label;
   inCommand_.clear();
+  if (!joints_.empty()) jointsSnapshot_ = joints_;
+  snapshotStandards_ = standardsRevision_;
 }
 
 bool Editor::end() {
@@ -87,9 +103,16 @@ bool Editor::end() {
   c.rootAfter = body_.root;
   c.rootChanged = !(snapshot_.root.matrix() == body_.root.matrix());
   c.topology = inCommand_.rebuild();
+  c.standards = standardsRevision_ != snapshotStandards_;
+  if (c.standards) {
+    c.jointsBefore = std::move(jointsSnapshot_);
+    c.jointsAfter = joints_;
+  }
+  jointsSnapshot_.clear();
   snapshot_ = Body();
   inCommand_.clear();
-  if (c.before.empty() && !c.rootChanged) return false;
+  if (c.before.empty() && !c.rootChanged && !c.standards) return false;
+  c.serial = ++serial_;
   undo_.push_back(std::move(c));
   redo_.clear();
   return true;
@@ -102,6 +125,11 @@ void Editor::cancel() {
   for (int i : inCommand_.segments()) body_.segment(i) = snapshot_.segment(i);
   if (!(body_.root.matrix() == snapshot_.root.matrix())) change.root();
   body_.root = snapshot_.root;
+  if (standardsRevision_ != snapshotStandards_) {
+    joints_ = std::move(jointsSnapshot_);
+    ++standardsRevision_;
+  }
+  jointsSnapshot_.clear();
   snapshot_ = Body();
   inCommand_.clear();
   touched(change);
@@ -120,6 +148,10 @@ void Editor::apply(const Command& c, bool forward) {
     change.root();
   }
   if (c.topology) change.topology();
+  if (c.standards) {
+    joints_ = forward ? c.jointsAfter : c.jointsBefore;
+    ++standardsRevision_;
+  }
   touched(change);
 }
 
@@ -190,6 +222,7 @@ int Editor::mirrorPartner(int segment) const {
 
 void Editor::afterPosture(int segment, BodyChange& change) {
   change.placed(segment);
+  reshape(jointsShaping(segment), change);
   if (shapeHook_) shapeHook_(body_, segment, change);
 }
 
@@ -288,22 +321,28 @@ bool Editor::finishShape(int segment, const Segment& before, int ring, bool topo
 
 void Editor::syncMirrorsOf(int segment, int ring, BodyChange& change) {
   // What Body::syncMirrors does, for the mirrors of one source only.
+  const std::vector<Ring>& rings = body_.segment(segment).rings;
   for (int k = 0; k < body_.size(); ++k) {
     if (body_.segment(k).mirrorOf != segment) continue;
-    body_.segment(k).rings = mirroredRings(body_.segment(segment).rings);
-    change.shaped(k, ring);
+    // A mirror that standards shape has its own posture's rings: SHAPE writes them (after the
+    // edit went into the standards). Only a change of the ring count is copied.
+    const bool shaped = !jointsShaping(k).empty();
+    if (shaped && body_.segment(k).rings.size() == rings.size()) continue;
+    body_.segment(k).rings = mirroredRings(rings);
+    change.shaped(k, shaped ? -1 : ring);
   }
 }
 
 bool Editor::movePoint(int segment, int ring, int point, const Eigen::Vector3d& delta) {
   if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
-  const int src = source(segment);
+  const int src = editTarget(segment);
   Segment& s = body_.segment(src);
   if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
   Ring& g = s.rings[ring];
   const int n = static_cast<int>(g.points.size());
   if (point < 0 || point >= n) return refuse("no such point");
   if (!delta.allFinite()) return refuse("the motion is not finite");
+  const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Shape);
   // A mirrored segment's frame is the reflection x -> -x of its source's, and its point j is the
   // source's point n - j.
   Eigen::Vector3d d = delta;
@@ -323,31 +362,36 @@ bool Editor::movePoint(int segment, int ring, int point, const Eigen::Vector3d& 
   const Segment before = s;
   Eigen::Vector2d& p = g.points[j];
   p = (p + step).cwiseMax(-kMaxOffset).cwiseMin(kMaxOffset);
-  return finishShape(src, before, ring);
+  if (!finishShape(src, before, ring)) return false;
+  finishShapedEdit(shaped, ShapeEditKind::Shape);
+  return true;
 }
 
 bool Editor::moveRing(int segment, int ring, double dtz, double dtilt, double syFactor) {
   if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
-  const int src = source(segment);
+  const int src = editTarget(segment);
   Segment& s = body_.segment(src);
   if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
   if (!std::isfinite(dtz) || !std::isfinite(dtilt) || !std::isfinite(syFactor) || syFactor < 0) {
     return refuse("the change is not finite");
   }
   Scope scope(*this, "move ring");
+  const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Shape);
   const Segment before = s;
   Ring& g = s.rings[ring];
   // A reflection x -> -x leaves a rotation about x as it is: the tilt needs no change.
   g.tz = std::clamp(g.tz + dtz, -kMaxOffset, kMaxOffset);
   g.tilt = std::clamp(g.tilt + dtilt, -kMaxTilt, kMaxTilt);
   g.sy = std::clamp(g.sy * syFactor, 0.0, kMaxScale);
-  return finishShape(src, before, ring);
+  if (!finishShape(src, before, ring)) return false;
+  finishShapedEdit(shaped, ShapeEditKind::Shape);
+  return true;
 }
 
 bool Editor::changeRing(int segment, int ring, double expandFactor, double dtwist,
                         double sxFactor) {
   if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
-  const int src = source(segment);
+  const int src = editTarget(segment);
   Segment& s = body_.segment(src);
   if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
   if (!std::isfinite(expandFactor) || !std::isfinite(dtwist) || !std::isfinite(sxFactor) ||
@@ -355,12 +399,15 @@ bool Editor::changeRing(int segment, int ring, double expandFactor, double dtwis
     return refuse("the change is not finite");
   }
   Scope scope(*this, "change ring");
+  const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Shape);
   const Segment before = s;
   Ring& g = s.rings[ring];
   g.sx = std::clamp(g.sx * expandFactor * sxFactor, 0.0, kMaxScale);
   g.sy = std::clamp(g.sy * expandFactor, 0.0, kMaxScale);
   g.twist = wrapAngle(g.twist + (src != segment ? -dtwist : dtwist));
-  return finishShape(src, before, ring);
+  if (!finishShape(src, before, ring)) return false;
+  finishShapedEdit(shaped, ShapeEditKind::Shape);
+  return true;
 }
 
 bool Editor::changeSegment(int segment, double lengthFactor, double girthFactor,
@@ -370,9 +417,10 @@ bool Editor::changeSegment(int segment, double lengthFactor, double girthFactor,
       lengthFactor <= 0 || girthFactor < 0 || depthFactor < 0) {
     return refuse("the change is not finite");
   }
-  const int src = source(segment);
+  const int src = editTarget(segment);
   Segment& s = body_.segment(src);
   Scope scope(*this, "change segment");
+  const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Resize);
   const Segment before = s;
   const double oldLength = s.length;
   s.length = std::clamp(s.length * lengthFactor, kMinLength, kMaxLength);
@@ -395,44 +443,32 @@ bool Editor::changeSegment(int segment, double lengthFactor, double girthFactor,
   }
   syncMirrorsOf(src, -1, change);
   touched(change);
+  finishShapedEdit(shaped, ShapeEditKind::Resize, -1, f, girthFactor, depthFactor);
   return true;
 }
 
 bool Editor::insertRing(int segment, int ring) {
   if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
-  const int src = source(segment);
+  const int src = editTarget(segment);
   Segment& s = body_.segment(src);
   const int count = static_cast<int>(s.rings.size());
   if (count < 2) return refuse("a segment needs two rings to insert one between them");
   if (ring < 0 || ring >= count) return refuse("no such ring");
   const int a = std::min(ring, count - 2);  // the new ring goes between a and a + 1
-  Chain chain;
-  int first = 0;
-  if (!findChain(body_, src, chain, first)) return refuse("the segment is in no chain");
-  const std::vector<Eigen::Isometry3d> world = body_.worldTransforms();
-  const ChainTable t = chainTable(body_, chain, world);
-  const int ia = first + a;
-  const Ring &ra = s.rings[a], &rb = s.rings[a + 1];
-  Ring g;
-  g.tz = (ra.tz + rb.tz) / 2;
-  g.tilt = (ra.tilt + rb.tilt) / 2;
-  g.twist = wrapAngle(ra.twist + wrapAngle(rb.twist - ra.twist) / 2);
-  const Eigen::Affine3d toRing = (world[src] * g.transform()).inverse();
-  for (int j = 0; j < t.points; ++j) {
-    const Eigen::Vector3d p = cardinalCurve(t.at(ia - 1, j), t.at(ia, j), t.at(ia + 1, j),
-                                            t.at(ia + 2, j), 0.5, body_.tension);
-    const Eigen::Vector3d q = toRing * p;
-    g.points.emplace_back(q.x(), q.y());
-  }
+  std::optional<Ring> g = ringBetween(body_, src, a);
+  if (!g) return refuse("the segment is in no chain");
   Scope scope(*this, "insert ring");
+  const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Insert);
   const Segment before = s;
-  s.rings.insert(s.rings.begin() + a + 1, std::move(g));
-  return finishShape(src, before, -1, true);
+  s.rings.insert(s.rings.begin() + a + 1, std::move(*g));
+  if (!finishShape(src, before, -1, true)) return false;
+  finishShapedEdit(shaped, ShapeEditKind::Insert, a);
+  return true;
 }
 
 bool Editor::deleteRing(int segment, int ring) {
   if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
-  const int src = source(segment);
+  const int src = editTarget(segment);
   Segment& s = body_.segment(src);
   if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
   if (s.rings.size() <= 1) return refuse("the last ring of a segment cannot be deleted");
@@ -441,9 +477,12 @@ bool Editor::deleteRing(int segment, int ring) {
   if (!findChain(body_, src, chain, first)) return refuse("the segment is in no chain");
   if (chain.rings.size() <= 4) return refuse("a chain needs at least 4 rings");
   Scope scope(*this, "delete ring");
+  const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Delete);
   const Segment before = s;
   s.rings.erase(s.rings.begin() + ring);
-  return finishShape(src, before, -1, true);
+  if (!finishShape(src, before, -1, true)) return false;
+  finishShapedEdit(shaped, ShapeEditKind::Delete, ring);
+  return true;
 }
 
 bool Editor::applyRings(const std::map<std::string, std::vector<Ring>>& rings) {
@@ -454,18 +493,28 @@ bool Editor::applyRings(const std::map<std::string, std::vector<Ring>>& rings) {
   }
   Scope scope(*this, "load shape");
   std::vector<std::pair<int, Segment>> before;
+  std::vector<ShapedEdit> shaped;
   bool topology = false;
   for (const auto& [name, list] : rings) {
     const int i = body_.find(name);
-    const int src = source(i);
+    const int src = editTarget(i);
     // Rings saved from a mirrored segment are its source's, mirrored back.
     std::vector<Ring> r = src != i ? mirroredRings(list) : list;
     Segment& s = body_.segment(src);
-    before.emplace_back(src, s);
-    topology = topology || r.size() != s.rings.size();
-    for (size_t k = 0; k < r.size() && k < s.rings.size() && !topology; ++k) {
-      topology = r[k].points.size() != s.rings[k].points.size();
+    bool other = r.size() != s.rings.size();
+    for (size_t k = 0; k < r.size() && k < s.rings.size() && !other; ++k) {
+      other = r[k].points.size() != s.rings[k].points.size();
     }
+    if (other && !jointsShaping(i).empty()) {
+      for (auto it = before.rbegin(); it != before.rend(); ++it)
+        body_.segment(it->first) = it->second;
+      return refuse("segment '" + name +
+                    "' is shaped by standards with other rings: switch SHAPE off at its joint "
+                    "to load rings of another layout");
+    }
+    topology = topology || other;
+    shaped.push_back(startShapedEdit(i, ShapeEditKind::Shape));
+    before.emplace_back(src, s);
     s.rings = std::move(r);
   }
   Body trial = body_;
@@ -477,17 +526,15 @@ bool Editor::applyRings(const std::map<std::string, std::vector<Ring>>& rings) {
       body_.segment(it->first) = it->second;
     return refuse(e.what());
   }
-  body_ = std::move(trial);
   message_.clear();
   BodyChange change;
   for (const auto& [i, unused] : before) {
     change.shaped(i);
-    for (int k = 0; k < body_.size(); ++k) {
-      if (body_.segment(k).mirrorOf == i) change.shaped(k);
-    }
+    syncMirrorsOf(i, -1, change);
   }
   if (topology) change.topology();
   touched(change);
+  for (const ShapedEdit& e : shaped) finishShapedEdit(e, ShapeEditKind::Shape);
   return true;
 }
 
@@ -538,24 +585,6 @@ Body relocatedModel(const Body& body, const std::string& fromPath, const std::st
     r.file = (from / file).lexically_normal().lexically_relative(to).string();
   }
   return out;
-}
-
-Editor::ShapeHook jointShapesHook(std::vector<JointShapes> joints) {
-  auto shared = std::make_shared<const std::vector<JointShapes>>(std::move(joints));
-  return [shared](Body& body, int segment, BodyChange& changed) {
-    for (const JointShapes& j : *shared) {
-      const std::vector<int> s = j.segmentsIn(body);  // parent, child
-      if (s[0] != segment && s[1] != segment) continue;
-      // After a ring was inserted or deleted the standards no longer fit the joint's segments:
-      // that joint keeps its rings as they are (setShapeState checks before it writes).
-      try {
-        j.apply(body);
-        changed.shaped(s[0]);
-        changed.shaped(s[1]);
-      } catch (const ModelError&) {
-      }
-    }
-  };
 }
 
 }  // namespace human

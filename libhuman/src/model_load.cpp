@@ -4,10 +4,13 @@
 #include <cstdio>
 
 #include "human/io.h"
+#include "human/model_save.h"
 #include "human/units.h"
 
 namespace human {
 namespace {
+
+constexpr size_t kModelBytes = 16u << 20;  // as loadBody reads
 
 std::string degreesText(double angle) {
   char buf[32];
@@ -29,10 +32,19 @@ std::vector<std::string> shapeJoints(Body& body, const std::vector<JointShapes>&
   return notes;
 }
 
-LoadedModel loadModelWithShapes(const std::string& path, const PoseStep& pose) {
+LoadedModel loadModelWithShapes(const std::string& path, const PoseStep& pose,
+                                const FileReader& read) {
   LoadedModel m;
-  m.model = namingFile(path, [&] { return loadBody(path); });
-  m.shapes = loadBodyJointShapes(m.model, path);
+  if (!read) {
+    if (const int n = namingFile(path, [&] { return finishInterruptedSave(path); }); n > 0) {
+      m.notes.push_back(path + ": finished a save that was interrupted (" + std::to_string(n) +
+                        (n == 1 ? " file)" : " files)"));
+    }
+  }
+  m.model = namingFile(path, [&] {
+    return read ? parseBody(read(path, kModelBytes, "a model file"), path) : loadBody(path);
+  });
+  m.shapes = loadBodyJointShapes(m.model, path, read);
   m.body = m.model;
   namingFile(path, [&] {
     if (pose) pose(m.body, m.notes);

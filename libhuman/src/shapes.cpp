@@ -9,6 +9,9 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "human/units.h"
 
 namespace human {
 
@@ -483,6 +486,82 @@ std::vector<ShapeClamp> JointShapes::apply(Body& body) const {
   const std::vector<double> state = shape(orientationOf(body), &clamps);
   setShapeState(body, segmentsIn(body), state, mirrored);
   return clamps;
+}
+
+std::vector<double> JointShapes::stateOf(const Body& body) const {
+  const std::vector<int> segs = segmentsIn(body);
+  std::vector<double> state = shapeStateOf(body, segs);
+  if (!mirrored) return state;
+  // The mirror image is its own inverse: mirroring the rings gives them in the file's terms
+  // (twist and x negated, point j taken from point n - j, as setShapeState does).
+  std::vector<double> out(state.size());
+  size_t k = 0;
+  for (int s : segs) {
+    for (const Ring& r : body.segment(s).rings) {
+      std::copy(state.begin() + k, state.begin() + k + kRingHeader, out.begin() + k);
+      out[k + 2] = -state[k + 2];
+      k += kRingHeader;
+      const size_t n = r.points.size();
+      for (size_t j = 0; j < n; ++j) {
+        const size_t from = (n - j) % n;
+        out[k + 2 * j] = -state[k + 2 * from];
+        out[k + 2 * j + 1] = state[k + 2 * from + 1];
+      }
+      k += 2 * n;
+    }
+  }
+  return out;
+}
+
+void JointShapes::setStateOf(Body& body, const std::vector<double>& state) const {
+  setShapeState(body, segmentsIn(body), state, mirrored);
+}
+
+int JointShapes::standardAt(const Eigen::VectorXd& key) const {
+  for (size_t i = 0; i < standards.size(); ++i) {
+    const Eigen::VectorXd& k = standards[i].key;
+    if (k.size() == key.size() && (k - key).cwiseAbs().maxCoeff() <= 1e-9) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+void JointShapes::posesAt(const Body& body, const Eigen::VectorXd& key, Eigen::Vector3d* parentPose,
+                          Eigen::Vector3d* childPose) const {
+  const std::vector<int> seg = segmentsIn(body);
+  Eigen::Vector3d c = body.segment(seg[1]).pose, p = body.segment(seg[0]).pose;
+  // A mirror image turns the other way about y and z.
+  const double flip = mirrored ? -1 : 1;
+  for (size_t i = 0; i < parameters.size() && i < static_cast<size_t>(key.size()); ++i) {
+    switch (parameters[i]) {
+      case ShapeParameter::ChildRx:
+        c.x() = key[i];
+        break;
+      case ShapeParameter::ChildRy:
+        c.y() = flip * key[i];
+        break;
+      case ShapeParameter::ChildRz:
+        c.z() = flip * key[i];
+        break;
+      case ShapeParameter::ParentRz:
+        p.z() = flip * key[i];
+        break;
+    }
+  }
+  *parentPose = p;
+  *childPose = c;
+}
+
+std::string keyText(const JointShapes& js, const Eigen::VectorXd& key) {
+  std::string o;
+  for (int i = 0; i < key.size() && i < static_cast<int>(js.parameters.size()); ++i) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%s%s %.6g", i ? ", " : "", toString(js.parameters[i]),
+                  degrees(key[i]) + 0.0);
+    o += b;
+  }
+  return o;
 }
 
 StandardShape JointShapes::interpolateStandard(const Eigen::VectorXd& key,

@@ -214,7 +214,8 @@ std::string formatJointShapes(const JointShapes& js) {
   return o.str();
 }
 
-std::vector<JointShapes> loadBodyJointShapes(const Body& body, const std::string& modelPath) {
+std::vector<JointShapes> loadBodyJointShapes(const Body& body, const std::string& modelPath,
+                                             const FileReader& read) {
   std::vector<JointShapes> out;
   const size_t slash = modelPath.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "" : modelPath.substr(0, slash + 1);
@@ -222,7 +223,8 @@ std::vector<JointShapes> loadBodyJointShapes(const Body& body, const std::string
     const std::string path = !ref.file.empty() && ref.file[0] == '/' ? ref.file : dir + ref.file;
     JointShapes js;
     try {
-      js = loadJointShapes(path);
+      js = read ? parseJointShapes(read(path, kMaxBytes, "a standard-shape file"), path)
+                : loadJointShapes(path);
     } catch (const ParseError& e) {
       throw ParseError(ref.place + "in the standard shapes it names: " + e.what());
     }

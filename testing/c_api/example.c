@@ -106,8 +106,11 @@ int main(int argc, char** argv) {
   check(setScaleX(ring, 1.2) == 0 && fabs(getScaleX(ring) - 1.2) < 1e-12, "setScaleX");
   check(setScaleY(ring, -1) == -1, "a negative scale is refused");
   check(fabs(getScaleY(ring) - 1) < 1e-12 || getScaleY(ring) > 0, "and the ring is unchanged");
-  check(setTilt(findJoint("left_thigh") >= 0 ? firstRing(findJoint("left_thigh")) : -1, 5) == -1,
+  check(setTilt(findJoint("left_hand") >= 0 ? firstRing(findJoint("left_hand")) : -1, 5) == -1,
         "a mirrored segment's ring cannot be set");
+  /* The left thigh is shaped by the knee's standards, which both sides read: it can be set, and
+     the edit is kept in the standards. */
+  check(setTilt(firstRing(findJoint("left_thigh")), 5) == 0, "a shaped left segment can be set");
 
   /* Drag a point outwards: the world coordinate is taken, up to the ring's plane. */
   point = nextPoint(firstPoint(ring));
@@ -123,6 +126,7 @@ int main(int argc, char** argv) {
   check(getPointX(-5) != getPointX(-5), "a bad key gives NAN");
   check(strlen(humanError()) > 0, "and says why");
 
+  check(setTube(shank) == 0 && setTube(999) == -1, "setTube");
   tube = getTube(shank);
   check(tube != NULL && tube->vertices > 0 && tube->triangles > 0, "getTube");
   if (tube) {

@@ -359,18 +359,21 @@ TEST_F(Replay, PostureIOShowsXOverAnEmptySlot) {
 }
 
 TEST_F(Replay, ShapeIOSavesTheKneesStandardShapeAndLoadsItBack) {
-  // The knee has standard shapes: SHAPE I/O's slot 2 is its third standard (key rx 80), saved
-  // into the model's right_knee.shapes.json (the harness's copy), not into a slot file.
+  // The knee has standard shapes: SHAPE I/O's slot 2 is its third standard (key rx 80). The
+  // save replaces it in the document, not in a slot file; saving the model writes it into the
+  // model's right_knee.shapes.json (the harness's copy).
   const int thigh = seg("right_thigh"), shank = seg("right_shank");
   const std::vector<double> state = human::shapeStateOf(body(), {thigh, shank});
   play("shape_io_save");
   ASSERT_EQ(m().mode(), Mode::ShapeIO);
   EXPECT_EQ(m().selection().segment, shank);
-  EXPECT_EQ(m().message(), "saved into right_knee.shapes.json");
-  EXPECT_NE(m().infoText().find("slot 2  right knee: standard 3 of 5, key rx 80   -- saved"),
+  EXPECT_EQ(m().message(), "right knee: standard 3 replaced (not saved yet)");
+  EXPECT_NE(m().infoText().find("slot 2  right knee: standard 3 of 5, key rx 80"),
             std::string::npos)
       << m().infoText();
   EXPECT_FALSE(std::filesystem::exists(human::slotPath(slots_, human::SlotKind::Shape, 2)));
+  EXPECT_TRUE(m().unsavedChanges());
+  m().document().saveCopy(m().document().sourcePath());
   const human::JointShapes saved = human::loadJointShapes(slots_ + "/model/right_knee.shapes.json");
   ASSERT_EQ(saved.standards.size(), 5u);
   EXPECT_NEAR(saved.standards[2].key[0] / kDeg, 80, 1e-12) << "the standard keeps its key";

@@ -44,6 +44,12 @@ add_test(NAME save_killed_midway_keeps_file_and_backup_whole
 set_tests_properties(save_killed_midway_keeps_file_and_backup_whole
   PROPERTIES TIMEOUT 120 LABELS "regression;files")
 
+add_test(NAME save_killed_midway_keeps_model_and_shapes_in_step
+  COMMAND bash ${here}/kill_writer.sh $<TARGET_FILE:human> $<TARGET_FILE:human_save_stress>
+    ${model} ${out}/kill_writer_shapes 40 shapes)
+set_tests_properties(save_killed_midway_keeps_model_and_shapes_in_step
+  PROPERTIES TIMEOUT 180 LABELS "regression;files")
+
 foreach(cmd render export info bvh)
   add_test(NAME help_${cmd}
     COMMAND bash ${here}/expect_exit.sh 0 "Usage:.*${cmd}" -- $<TARGET_FILE:human> ${cmd} --help)

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <map>
+#include <random>
 
 #include "human/hdms.h"
 #include "human/io.h"
@@ -74,10 +77,13 @@ TEST(CApi, SetPointProjectsOntoTheRingPlaneAndMirrorsFollow) {
           .normalized();
   EXPECT_NEAR((after - before).dot(normal), 0, 1e-12);
   EXPECT_GT(after.z() - before.z(), 0.01);
-  // The left arm mirrors the right: its matching point moved too, mirrored in x.
+  // The left arm reads the right arm's standards: its matching point moved too, mirrored.
   const pointKey mirrored = firstPoint(nextRing(nextRing(firstRing(left))));
-  EXPECT_EQ(setPointX(mirrored, 0), -1);  // a mirror takes its shape from its source
-  EXPECT_NE(std::string(humanError()).find("mirrors 'right_upper_arm'"), std::string::npos);
+  EXPECT_NEAR(getPointX(mirrored), -after.x(), 1e-12);
+  EXPECT_NEAR(getPointZ(mirrored), after.z(), 1e-12);
+  // An unshaped mirror takes its shape from its source.
+  EXPECT_EQ(setPointX(firstPoint(firstRing(findJoint("left_hand"))), 0), -1);
+  EXPECT_NE(std::string(humanError()).find("mirrors 'right_hand'"), std::string::npos);
   closeHuman();
 }
 
@@ -99,5 +105,96 @@ TEST(CApi, BadKeysAndFilesAnswerWithoutCrashing) {
   EXPECT_EQ(setRotation(0, NAN, 0), -1);
   EXPECT_EQ(getTube(-3), nullptr);
   EXPECT_EQ(initHuman(models::defaultFigurePath().c_str(), nullptr, "other.json"), -1);
+  closeHuman();
+}
+
+// Random point edits through the C interface at random postures, saved and loaded again: each
+// point is where it was put, at the posture it was put at (thesis 6.2 through Appendix A).
+TEST(CApi, EditsSurviveSaveLoadAndThePostureTheyWereMadeAt) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "human_c_api_edits";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"default.json", "right_knee.shapes.json", "right_elbow.shapes.json"}) {
+    fs::copy_file(fs::path(HUMAN_DATA_DIR) / f, dir / f);
+  }
+  const std::string model = (dir / "default.json").string();
+  ASSERT_EQ(initHuman(model.c_str(), nullptr, nullptr), 0) << humanError();
+  // The sources of the figure (no mirror images), and the joint whose key shapes each.
+  std::vector<Jointid> sources;
+  std::map<Jointid, Jointid> keyOf;
+  for (const char* k : {"right_thigh", "right_shank"})
+    keyOf[findJoint(k)] = findJoint("right_shank");
+  for (const char* k : {"right_upper_arm", "right_forearm"}) {
+    keyOf[findJoint(k)] = findJoint("right_forearm");
+  }
+  const Body b = loadBody(model);
+  for (int i = 0; i < b.size(); ++i) {
+    if (b.segment(i).mirrorOf < 0 && !b.segment(i).rings.empty()) sources.push_back(i);
+  }
+  const Jointid knee = findJoint("right_shank"), elbow = findJoint("right_forearm");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  using Pose = std::pair<double, double>;  // knee, elbow rx
+  std::map<Pose, std::map<pointKey, Eigen::Vector3d>> expected;
+  int edits = 0;
+  for (int step = 0; step < 1200; ++step) {
+    if (step % 6 == 0) {
+      const int k = std::uniform_int_distribution<int>(0, 3)(rng);
+      setRotation(step % 12 ? knee : elbow, (step % 12 ? 30 : -30) * k, 0);
+      continue;
+    }
+    const Jointid s = sources[std::uniform_int_distribution<size_t>(0, sources.size() - 1)(rng)];
+    ringKey r = firstRing(s);
+    for (int n = std::uniform_int_distribution<int>(0, 3)(rng); n > 0 && nextRing(r) >= 0; --n) {
+      r = nextRing(r);
+    }
+    const pointKey p = firstPoint(r);
+    const int axis = step % 3;
+    const double v = (axis == 0   ? getPointX(p)
+                      : axis == 1 ? getPointY(p)
+                                  : getPointZ(p)) +
+                     0.003 * u(rng);
+    if ((axis == 0 ? setPointX(p, v) : axis == 1 ? setPointY(p, v) : setPointZ(p, v)) != 0) {
+      continue;
+    }
+    ++edits;
+    const Pose here{getRotateX(knee), getRotateX(elbow)};
+    expected[here];
+    for (auto& [pose, points] : expected) {
+      // A shaped segment looks the same wherever its joint has the same angle (and it lies
+      // above the other joint). An unshaped one may lie below a posed joint: it is checked at
+      // this posture only, and what was recorded of its ring elsewhere no longer holds. Every
+      // point of the moved ring is checked.
+      const auto shaping = keyOf.find(s);
+      const bool same =
+          shaping == keyOf.end()
+              ? pose == here
+              : (shaping->second == knee ? pose.first == here.first : pose.second == here.second);
+      for (pointKey q = firstPoint(r); q >= 0; q = nextPoint(q)) {
+        if (same) {
+          points[q] = Eigen::Vector3d(getPointX(q), getPointY(q), getPointZ(q));
+        } else if (shaping == keyOf.end()) {
+          points.erase(q);
+        }
+      }
+    }
+  }
+  ASSERT_GT(edits, 800);
+  ASSERT_EQ(saveHuman(model.c_str()), 0) << humanError();
+  closeHuman();
+  ASSERT_EQ(initHuman(model.c_str(), nullptr, nullptr), 0) << humanError();
+  int checked = 0;
+  for (const auto& [pose, points] : expected) {
+    setRotation(knee, pose.first, 0);
+    setRotation(elbow, pose.second, 0);
+    for (const auto& [q, where] : points) {
+      ASSERT_LT((Eigen::Vector3d(getPointX(q), getPointY(q), getPointZ(q)) - where).norm(), 1e-9)
+          << getJointName(static_cast<Jointid>(q >> 40)) << " posture " << pose.first << ", "
+          << pose.second;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
   closeHuman();
 }

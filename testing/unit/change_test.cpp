@@ -66,7 +66,7 @@ TEST(BodyChange, NamesWhatMovedBelowAPlacedSegment) {
 TEST(BodyChange, AnEditNamesOnlyWhatItChanged) {
   const std::string path = models::defaultFigurePath();
   Editor e(loadBody(path));
-  e.setShapeHook(jointShapesHook(loadBodyJointShapes(e.body(), path)));
+  e.setJointShapes(loadBodyJointShapes(e.body(), path));
   const Body& b = e.body();
   e.takeChange();
   e.movePoint(b.find("head"), 2, 1, Vector3d(0.01, 0, 0));
@@ -96,7 +96,7 @@ TEST(BodyChange, AnEditNamesOnlyWhatItChanged) {
 TEST(BodyChange, IsRigidOnlyWhenTheWholeBodyMovesAsOne) {
   const std::string path = models::defaultFigurePath();
   Editor e(loadBody(path));
-  e.setShapeHook(jointShapesHook(loadBodyJointShapes(e.body(), path)));
+  e.setJointShapes(loadBodyJointShapes(e.body(), path));
   const Body& b = e.body();
   e.takeChange();
   EXPECT_FALSE(BodyChange().rigid(b)) << "nothing changed";
@@ -158,7 +158,7 @@ TEST(BodyChange, IsRigidOnlyWhenTheWholeBodyMovesAsOne) {
 TEST(BodyChange, UpdatesFromTheRecordEqualRebuildsAfterRandomEdits) {
   const std::string path = models::defaultFigurePath();
   Editor e(loadBody(path));
-  e.setShapeHook(jointShapesHook(loadBodyJointShapes(e.body(), path)));
+  e.setJointShapes(loadBodyJointShapes(e.body(), path));
   e.setMirrorPosture(true);
   Tessellator live(5), fresh(5);
   live.build(e.body());

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "human/io.h"
+#include "human/read_file.h"
 
 namespace {
 
@@ -143,7 +144,7 @@ Copied openCopy(const std::string& name) {
   std::vector<human::JointShapes> shapes = human::loadBodyJointShapes(body, model);
   human::applyJointShapes(body, shapes);
   return {dir, model, dir + "/right_knee.shapes.json",
-          human::Document(body, "", model, std::move(shapes))};
+          human::Document(body, model, model, std::move(shapes))};
 }
 
 int jointOf(const human::Document& doc, const std::string& child) {
@@ -191,23 +192,27 @@ TEST(Document, TheSlotsOfAShapedJointAreItsStandards) {
             "shape-2.json");
 }
 
-TEST(Document, SavingIntoAStandardChangesThatStandardAndItsFile) {
+TEST(Document, SavingIntoASlotReplacesThatStandardAndSaveWritesItsFile) {
   Copied c = openCopy("save_standard");
   const int shank = c.doc.body().find("right_shank");
   const int thigh = c.doc.body().find("right_thigh");
   const int j = c.doc.standardsJoint(shank);
   const std::vector<human::StandardShape> before = c.doc.jointShapes()[j].standards;
+  const std::string onDisk = human::readFile(c.knee, 1u << 24, "a standard-shape file");
   c.doc.editor().rotateJoint(shank, Eigen::Vector3d(30 * kDeg, 0, 0));
   ASSERT_TRUE(c.doc.editor().changeRing(thigh, 4, 1.1, 5 * kDeg, 0.9));
+  EXPECT_EQ(c.doc.editor().standardsNote(), "right knee rx 30: new standard added (6 standards)");
   const std::vector<double> state = human::shapeStateOf(c.doc.body(), {thigh, shank});
   const human::SlotResult saved = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 2, shank);
   ASSERT_TRUE(saved.ok) << saved.message;
-  EXPECT_EQ(saved.message, "saved into right_knee.shapes.json");
+  EXPECT_EQ(saved.message, "right knee: standard 3 replaced (not saved yet)");
   EXPECT_FALSE(std::filesystem::exists(human::slotPath(c.dir, human::SlotKind::Shape, 2)));
+  EXPECT_EQ(human::readFile(c.knee, 1u << 24, "a standard-shape file"), onDisk)
+      << "the file is written with the model, not before";
 
   const std::vector<human::StandardShape>& now = c.doc.jointShapes()[j].standards;
-  ASSERT_EQ(now.size(), before.size());
-  for (size_t k = 0; k < now.size(); ++k) {
+  ASSERT_EQ(now.size(), before.size() + 1);
+  for (size_t k = 0; k < before.size(); ++k) {
     EXPECT_EQ(now[k].key, before[k].key) << "standard " << k << " keeps its key";
     if (k == 2) {
       EXPECT_EQ(now[k].state, state);
@@ -215,6 +220,10 @@ TEST(Document, SavingIntoAStandardChangesThatStandardAndItsFile) {
       EXPECT_EQ(now[k].state, before[k].state) << "standard " << k << " is untouched";
     }
   }
+  EXPECT_TRUE(c.doc.standardsChanged(j));
+  c.doc.save();
+  EXPECT_FALSE(c.doc.standardsChanged(j));
+  EXPECT_FALSE(c.doc.unsavedChanges());
   const human::JointShapes reread = human::loadJointShapes(c.knee);
   EXPECT_EQ(reread.child, "right_shank");
   ASSERT_EQ(reread.standards.size(), now.size());
@@ -234,23 +243,25 @@ TEST(Document, SavingIntoTheFirstFreeSlotAddsAStandardAtTheJointsOrientation) {
   const int thigh = c.doc.body().find("left_thigh");
   const int j = c.doc.standardsJoint(shank);
   c.doc.editor().setPose(shank, Eigen::Vector3d(100 * kDeg, 0, 0));
-  ASSERT_TRUE(c.doc.editor().changeSegment(shank, 1, 1.15, 1));
-  const std::vector<double> left = human::shapeStateOf(c.doc.body(), {thigh, shank});
   const human::SlotResult refused = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 7, shank);
   EXPECT_FALSE(refused.ok);
   EXPECT_EQ(refused.message, "not saved: left knee has 5 standards; slot 5 adds one");
   const human::SlotResult added = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 5, shank);
   ASSERT_TRUE(added.ok) << added.message;
-  EXPECT_EQ(added.message, "added to right_knee.shapes.json");
+  EXPECT_EQ(added.message, "left knee rx 100: new standard added (6 standards) (not saved yet)");
   EXPECT_EQ(c.doc.slotLabel(c.dir, human::SlotKind::Shape, 5, shank),
             "left knee: standard 6 of 6, key rx 100");
+  ASSERT_TRUE(c.doc.editor().changeSegment(shank, 1, 1.15, 1));
+  EXPECT_EQ(c.doc.editor().standardsNote(), "left knee rx 100: standard 6 of 6 edited");
+  const std::vector<double> left = human::shapeStateOf(c.doc.body(), {thigh, shank});
   const human::StandardShape& s = c.doc.jointShapes()[j].standards.back();
   EXPECT_EQ(s.key, c.doc.jointShapes()[j].orientationOf(c.doc.body()));
+  c.doc.save();
   EXPECT_EQ(human::loadJointShapes(c.knee).standards.size(), 6u);
   EXPECT_EQ(human::loadJointShapes(c.knee).child, "right_shank") << "the file keeps its joint";
 
   // The file holds the right knee's standards: the right knee at 100 degrees is the mirror
-  // image of the left one just saved.
+  // image of the left one just edited.
   const int rshank = c.doc.body().find("right_shank"), rthigh = c.doc.body().find("right_thigh");
   human::Body mirrored = c.doc.body();
   human::setShapeState(mirrored, {thigh, shank}, left, true);
@@ -264,9 +275,10 @@ TEST(Document, AFreeSlotAtAStandardsKeyReplacesThatStandard) {
   const int shank = c.doc.body().find("right_shank");
   const int j = c.doc.standardsJoint(shank);
   ASSERT_TRUE(c.doc.editor().changeSegment(shank, 1, 0.9, 1));
+  EXPECT_EQ(c.doc.editor().standardsNote(), "right knee rx 0: standard 1 of 5 edited");
   const human::SlotResult r = c.doc.saveSlot(c.dir, human::SlotKind::Shape, 5, shank);
   ASSERT_TRUE(r.ok) << r.message;
-  EXPECT_EQ(r.message, "same key as standard 1: replaced it in right_knee.shapes.json");
+  EXPECT_EQ(r.message, "right knee rx 0: standard 1 of 5 replaced (not saved yet)");
   EXPECT_EQ(c.doc.jointShapes()[j].standards.size(), 5u);
   EXPECT_EQ(c.doc.jointShapes()[j].standards[0].state,
             human::shapeStateOf(c.doc.body(), c.doc.jointShapes()[j].segmentsIn(c.doc.body())));
@@ -282,7 +294,7 @@ TEST(Document, LoadingAStandardPosesTheJointAndUndoGivesTheBodyBack) {
   const int steps = c.doc.editor().undoSteps();
   const human::SlotResult loaded = c.doc.loadSlot(c.dir, human::SlotKind::Shape, 3, thigh);
   ASSERT_TRUE(loaded.ok) << loaded.message;
-  EXPECT_EQ(loaded.message, "loaded standard 4, posed at rx 120");
+  EXPECT_EQ(loaded.message, "loaded right knee: standard 4 of 5, rx 120");
   EXPECT_EQ(c.doc.body().segment(shank).pose.x(), js.standards[3].key[0]);
   EXPECT_EQ(human::shapeStateOf(c.doc.body(), {thigh, shank}), js.standards[3].state);
   EXPECT_EQ(c.doc.editor().undoSteps(), steps + 1) << "one undo step";
@@ -290,16 +302,20 @@ TEST(Document, LoadingAStandardPosesTheJointAndUndoGivesTheBodyBack) {
   expectSameBody(c.doc.body(), before);
 }
 
-TEST(Document, WithoutAModelFileStandardsAreNotSaved) {
+TEST(Document, WithoutAModelFileChangedStandardsAreNotSaved) {
   const human::Body body = human::loadBody(kDefault);
   human::Document doc(body, "", "", human::loadBodyJointShapes(body, kDefault));
   const std::string dir = scratch("no_model_file");
   const human::SlotResult r =
       doc.saveSlot(dir, human::SlotKind::Shape, 1, body.find("right_shank"));
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.message,
-            "not saved: the model has no file, so right_shank's standard-shape file is "
-            "not known");
+  EXPECT_TRUE(r.ok) << "the standard is replaced in the document";
+  try {
+    doc.saveCopy(dir + "/copy.json");
+    ADD_FAILURE() << "saved";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(),
+                 "the standards of right_shank changed, but the model names no file for them");
+  }
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 

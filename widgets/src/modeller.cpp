@@ -75,6 +75,7 @@ Modeller::Modeller(vtkRenderWindow* window, human::Document document, ModellerOp
   editor().takeChange();
   scene_->update(editor().body());
   sceneRevision_ = editor().revision();
+  standardsSeen_ = editor().standardsRevision();
   fitViews();
   updateStatus();
 }
@@ -408,6 +409,7 @@ void Modeller::afterEdit() {
     sceneRevision_ = editor().revision();
     if (!validSelection(body, selection_)) unpick();
     if (!selection_.empty()) select(selection_, pickView_);
+    noteStandards();
   }
   if (mode_ == Mode::MoveJoint && selection_.segment >= 0) {
     const Eigen::Isometry3d turning = scene_->world()[selection_.segment];

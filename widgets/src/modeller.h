@@ -119,6 +119,10 @@ class Modeller {
   void setLayout(int views);
   void save();
   void quit();
+  /// The standards commands of thesis 6.2, on the joint of the picked segment (a thigh, shank,
+  /// upper arm or forearm in the default figure; modeller_standards.cpp).
+  enum class StandardsAction { Add, Delete, Previous, Next, ShapeOnOff, Interpolator, EditWhere };
+  void standards(StandardsAction action);
   void say(std::string message) { message_ = std::move(message); }
 
  private:
@@ -142,6 +146,9 @@ class Modeller {
   human::SlotKind slotKind() const;
   // True when a ring or a control point is picked; else says what `action` needs.
   bool ringPicked(const char* action);
+  // After an edit, what it did to the standard shapes goes to the message line.
+  void noteStandards();
+  uint64_t standardsSeen_ = 0;
   // Shows the hourglass while `work` runs.
   template <class F>
   void busy(F&& work) {

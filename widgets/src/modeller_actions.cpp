@@ -62,6 +62,7 @@ void Modeller::undo(bool redo) {
   if (mode_ != Mode::Pick) finishMode(true);
   const bool done = redo ? editor().redo() : editor().undo();
   message_ = done ? (redo ? "redone" : "undone") : (redo ? "nothing to redo" : "nothing to undo");
+  standardsSeen_ = editor().standardsRevision();  // the standards came back with the rings
   afterEdit();
 }
 
@@ -143,6 +144,7 @@ void Modeller::saveSlot() {
     message_ = doc_.saveSlot(options_.slotDirectory, kind, slot_, selection_.segment).message;
     refreshSlots();
   });
+  standardsSeen_ = editor().standardsRevision();  // the message says what the save did
 }
 
 }  // namespace human::widgets

@@ -2,8 +2,8 @@
 
 #include <vtkNew.h>
 
-#include "png_output.h"
 #include "modeller_window_parts.h"
+#include "png_output.h"
 
 namespace human::widgets {
 

@@ -24,30 +24,36 @@ class Document {
  public:
   /// `path`: where save() writes ("" refuses to save). `sourcePath`: the file the body was read
   /// from, against which its standard-shape references resolve ("" means `path`). The joint
-  /// shapes become the editor's shape hook: after a joint turns, SHAPE(orientation) reshapes it.
+  /// shapes go to the editor: after a joint turns, SHAPE(orientation) reshapes it, and an edit
+  /// of a segment they shape goes into them (Editor::StandardsEdit).
   explicit Document(Body body, std::string path = "", std::string sourcePath = "",
                     std::vector<JointShapes> jointShapes = {});
-
   Editor& editor() { return editor_; }
   const Editor& editor() const { return editor_; }
   const Body& body() const { return editor_.body(); }
   const std::string& path() const { return path_; }
   /// The file the model's references are relative to: sourcePath, or path when none was given.
   const std::string& sourcePath() const { return source_.empty() ? path_ : source_; }
-  const std::vector<JointShapes>& jointShapes() const { return shapes_; }
-
-  /// True when the body changed since it was opened or last saved.
-  bool unsavedChanges() const { return editor_.revision() != savedRevision_; }
-  /// Saves atomically to path(); throws std::runtime_error (no path, or the write failed).
+  const std::vector<JointShapes>& jointShapes() const { return editor_.jointShapes(); }
+  /// True when the body or the standards differ from what was opened or last saved (an undo
+  /// back to that state clears it).
+  bool unsavedChanges() const { return editor_.historyState() != savedState_; }
+  /// True when joint j's standards differ from its standard-shape file's.
+  bool standardsChanged(int joint) const;
+  /// Saves to path(): the model and the standard-shape files whose standards changed,
+  /// together (model_save.h): each is read back and the set loaded and compared with the body
+  /// before any old file is replaced (each kept as .bak). Saved elsewhere than the file the
+  /// model came from, changed standards go to new files beside it ("MODEL.right_knee.shapes.
+  /// json") and the original ones stay as they were. Throws std::runtime_error saying why,
+  /// with nothing replaced.
   void save();
-  /// Saves a copy atomically to `path`, its standard-shape references relocated so that the
-  /// copy still finds them; path() and the unsaved-changes flag stay as they were.
+  /// The same to `path`, as a copy: path(), the files and the unsaved-changes flag stay.
   void saveCopy(const std::string& path) const;
 
   // --- POSTURE I/O and SHAPE I/O (thesis 3.4.4, 5.2): numbered slots ----------------------
   // POSTURE I/O's slots are files in a folder. SHAPE I/O's slots, when the picked segment is
-  // at a joint with standard shapes, are that joint's standards (slot k is standard k, saved
-  // into the joint's standard-shape file); at any other joint they are files in the folder.
+  // at a joint with standard shapes, are that joint's standards (slot k is standard k); at any
+  // other joint they are files in the folder.
   /// For each of `count` slots of a kind, whether its file can be read.
   static std::vector<bool> readableSlots(const std::string& dir, SlotKind kind, int count);
   /// For each of `count` slots, whether it can be loaded with `segment` picked.
@@ -57,15 +63,13 @@ class Document {
   /// standards "right knee: standard 3 of 5, key rx 80".
   std::string slotLabel(const std::string& dir, SlotKind kind, int k, int segment) const;
   /// Loads slot k: a posture for the whole figure, or a shape into the segments it names; at a
-  /// joint with standards, poses the joint at standard k's key and gives its two segments the
-  /// standard's rings. One undo step.
+  /// joint with standards, poses the joint at standard k's key. One undo step.
   SlotResult loadSlot(const std::string& dir, SlotKind kind, int k, int segment = -1);
   /// Saves slot k atomically: the posture, or the shape at the joint of `segment` (its child).
   /// At a joint with standards: standard k takes the joint's current rings (its key stays),
-  /// or, in the first free slot, a standard is added at the joint's current orientation; the
-  /// joint's standard-shape file is saved and SHAPE uses the new standards at once.
+  /// or, in the first free slot, a standard is added at the joint's current orientation; one
+  /// undo step, written with the model by the next save().
   SlotResult saveSlot(const std::string& dir, SlotKind kind, int k, int segment);
-
   /// The joint (an index into jointShapes()) whose standards SHAPE I/O's slots are with
   /// `segment` picked: the joint it is the child of, else one it is the parent of; -1 if none.
   int standardsJoint(int segment) const;
@@ -73,14 +77,18 @@ class Document {
   const std::string& jointShapesFile(int j) const { return files_.at(j); }
 
  private:
+  struct Plan;
   Editor editor_;
   std::string path_, source_;
-  std::vector<JointShapes> shapes_;
-  std::vector<std::string> files_;  // each joint's standard-shape file, "" when not known
-  uint64_t savedRevision_ = 0;
+  std::vector<std::string> files_;        // each joint's standard-shape file, "" when not known
+  std::vector<std::string> savedShapes_;  // each joint's standards as its file holds them
+  std::vector<std::pair<std::string, std::string>> fileNames_;  // the file's own joint names
+  uint64_t savedState_ = 0;
   bool toldOldSlot_ = false;  // an old slot file's notice is shown once
 
-  SlotResult loadStandard(int j, int k);
+  std::string shapesText(int j) const;
+  Plan plan(const std::string& target) const;
+  void write(const Plan& p) const;
   SlotResult saveStandard(int j, int k);
   std::string jointLabel(int j) const;
 };

@@ -45,6 +45,9 @@ class Editor {
   bool redo();
   int undoSteps() const { return static_cast<int>(undo_.size()); }
   int redoSteps() const { return static_cast<int>(redo_.size()); }
+  /// Names the state the history is at: the same value after undo or redo back to it (0 at
+  /// the start). A document compares it with the one it saved to know it has changes.
+  uint64_t historyState() const { return undo_.empty() ? 0 : undo_.back().serial; }
   /// Label of the step undo() (redo()) would take back (do again), or "".
   std::string undoLabel() const;
   std::string redoLabel() const;
@@ -68,9 +71,44 @@ class Editor {
 
   /// Called with the body and the segment whose joint turned, after every posture change
   /// (the hook of thesis 4.3.3 for SHAPE(orientation)); it notes in `changed` the rings it
-  /// rewrote. Empty by default.
+  /// rewrote. Empty by default; runs after the joint shapes below.
   using ShapeHook = std::function<void(Body&, int segment, BodyChange& changed)>;
   void setShapeHook(ShapeHook hook) { shapeHook_ = std::move(hook); }
+
+  // --- standard shapes (thesis 4.3.3, 6.2) ----------------------------------------------------
+  /// The joints shaped by SHAPE(orientation) after every posture change, each prepared. Joints
+  /// with the same number in `groups` share one set of standards (one file that both sides
+  /// read); empty: each joint is its own group. Set once, before editing (not an undo step).
+  void setJointShapes(std::vector<JointShapes> joints, std::vector<int> groups = {});
+  const std::vector<JointShapes>& jointShapes() const { return joints_; }
+  /// Where an edit of a segment that standards shape goes (thesis 6.2). Either way the edited
+  /// rings stay where the user put them at this posture, and the edit is kept in the standards.
+  enum class StandardsEdit {
+    Here,   ///< into the standard at the joint's orientation, or a new standard there
+    Every,  ///< the same change into every standard of the joint (a thicker thigh everywhere)
+  };
+  void setStandardsEdit(StandardsEdit how) { standardsEdit_ = how; }
+  StandardsEdit standardsEdit() const { return standardsEdit_; }
+  /// What the last edit did to the standards, for the status strip ("right_shank rx 87: new
+  /// standard added (6 now)"); "" when it touched none.
+  const std::string& standardsNote() const { return standardsNote_; }
+  /// The enabled joints that shape `segment` (it is their parent or child), as indices.
+  std::vector<int> jointsShaping(int segment) const;
+  /// Counts the changes of any joint's standards; unchanged by edits of unshaped segments.
+  uint64_t standardsRevision() const { return standardsRevision_; }
+  /// Standards commands, each one undo step (refused with message() when it cannot be done):
+  /// adds (or replaces) a standard at joint j's orientation holding its rings as they are;
+  bool addStandardHere(int joint);
+  /// replaces standard k of joint j with the joint's rings as they are (its key stays);
+  bool replaceStandard(int joint, int k);
+  /// deletes standard k (not the last one; a grid that would lose a node becomes radial-basis);
+  bool deleteStandard(int joint, int k);
+  /// poses joint j at standard k's key (its rings are then the standard's);
+  bool poseAtStandard(int joint, int k);
+  /// switches SHAPE off (the raw rings stay, the thesis's "no interpolation") or on again;
+  bool setInterpolationEnabled(int joint, bool on);
+  /// and chooses how SHAPE interpolates joint j's standards.
+  bool setInterpolator(int joint, Interpolator method);
 
   // --- shape (a mirrored segment's edit goes to its source, mirrored; both follow) ------------
   /// DRAG POINT: moves point j of ring r by `delta` given in the segment's frame. Points live in
@@ -106,7 +144,30 @@ class Editor {
     Eigen::Isometry3d rootBefore, rootAfter;
     bool rootChanged = false;
     bool topology = false;
+    bool standards = false;  // the joints' standards changed: both sets are kept
+    std::vector<JointShapes> jointsBefore, jointsAfter;
+    uint64_t serial = 0;
   };
+  // An edit of a shaped segment, between its start and its end (editor_standards.cpp).
+  enum class ShapeEditKind { Shape, Resize, Insert, Delete };
+  struct ShapedEdit {
+    int segment = -1;
+    std::vector<std::pair<int, std::vector<double>>> before;  // joint, state in its terms
+    Body body;  // for Insert and Delete: the body before the edit
+  };
+  ShapedEdit startShapedEdit(int segment, ShapeEditKind kind) const;
+  void finishShapedEdit(const ShapedEdit& e, ShapeEditKind kind, int ring = -1,
+                        double lengthFactor = 1, double girth = 1, double depth = 1);
+  int editTarget(int segment) const;
+  void storeStandards(int joint, JointShapes next);
+  // Puts the joint's rings as they are into `next`'s standard at the joint's orientation (or a
+  // new one there); returns what it did, for standardsNote().
+  std::string keepHere(int joint, JointShapes& next, const char* verb) const;
+  // Stores `next` as joint's standards (one undo step with the command open) and reshapes.
+  bool commitStandards(int joint, JointShapes next, const std::string& note);
+  void matchRingCounts(int joint, int segment, ShapeEditKind kind, int ring);
+  void reshape(const std::vector<int>& joints, BodyChange& change);
+  std::string jointName(int joint) const;
   // Edits outside a command are wrapped in one of their own.
   class Scope;
 
@@ -134,15 +195,15 @@ class Editor {
   bool mirrorPosture_ = false;
   ShapeHook shapeHook_;
   std::string message_;
+  std::vector<JointShapes> joints_, jointsSnapshot_;
+  std::vector<int> groups_;
+  uint64_t standardsRevision_ = 0, snapshotStandards_ = 0, serial_ = 0;
+  StandardsEdit standardsEdit_ = StandardsEdit::Here;
+  std::string standardsNote_;
 };
 
 /// The body to save at `toPath` when it was read from `fromPath`: the standard-shape files it
 /// names (relative to the model file) are named relative to the new file's folder instead.
 Body relocatedModel(const Body& body, const std::string& fromPath, const std::string& toPath);
-
-/// The shape hook for a model's standard shapes: after a segment turns, SHAPE(orientation) of
-/// every joint it is the child or the parent of, written into the joint's two segments. A
-/// joint whose standards no longer fit its segments (a ring inserted or deleted) is left as is.
-Editor::ShapeHook jointShapesHook(std::vector<JointShapes> joints);
 
 }  // namespace human

@@ -40,7 +40,8 @@ int initHuman(const char* setup_file, const char* posture_file, const char* shap
 void closeHuman(void);
 /* The last error's message, or "" when the last call succeeded. */
 const char* humanError(void);
-/* Saves the model (with its posture) atomically, keeping the old file as .bak; 0 or -1. */
+/* Saves the model (with its posture) and its changed standard shapes together, atomically,
+ * keeping the old files as .bak, after checking that they load; 0 or -1. */
 int saveHuman(const char* model_file);
 
 /* --- segments (the thesis's joints) --- */
@@ -71,7 +72,9 @@ Coord getHeight(ringKey id); /* tz, along the segment from its proximal joint */
 double getScaleX(ringKey id);
 double getScaleY(ringKey id);
 /* The setters return 0, or -1 (bad key, a value that is not finite or would make the ring
- * invalid, or a segment that mirrors another and so takes its rings from it). */
+ * invalid, or a segment that mirrors another and so takes its rings from it). A segment that
+ * standard shapes shape (thigh, shank, upper arm, forearm) keeps the edit in its joint's
+ * standards, as the modeller does: see docs/c-api.md. */
 int setTilt(ringKey id, Angle value);
 int setTwist(ringKey id, Angle value);
 int setHeight(ringKey id, Coord value);
@@ -95,6 +98,10 @@ int setPointZ(pointKey id, Coord value);
 /* The surface of segment id (its share of its chain's tube), at the current posture and shape.
  * Valid until the model next changes or closeHuman(); NULL on a bad id. */
 Object getTube(Jointid id);
+/* Makes segment id's surface now, at the current posture and shape (the thesis's "creates the
+ * graphical primitives for the current segment"); getTube then returns it without more work.
+ * 0, or -1 on a bad id. */
+int setTube(Jointid id);
 
 #ifdef __cplusplus
 }

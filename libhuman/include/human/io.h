@@ -28,5 +28,7 @@ void writeFileAtomically(const std::string& path, const std::string& text);
 /// writeFileAtomically, keeping the file it replaces as `path.bak` (itself replaced atomically):
 /// at every moment both `path` and `path.bak` are whole files, old or new.
 void writeFileKeepingBackup(const std::string& path, const std::string& text);
+/// Keeps the regular file at `path` (if there is one) as `path.bak`, replaced atomically.
+void keepBackup(const std::string& path);
 
 }  // namespace human

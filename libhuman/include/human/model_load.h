@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "human/body.h"
+#include "human/read_file.h"
 #include "human/shapes.h"
 
 namespace human {
@@ -26,7 +27,10 @@ using PoseStep = std::function<void(Body& body, std::vector<std::string>& notes)
 /// Reads the model file, its standard-shape files, poses the body with `pose` when given,
 /// shapes the joints and validates. Throws ParseError ("file:line:column: what") or
 /// ModelError naming the file.
-LoadedModel loadModelWithShapes(const std::string& path, const PoseStep& pose = nullptr);
+/// A save of the model that was interrupted is finished first (model_save.h), with a note.
+/// `read`, when given, reads the files instead (for checking a save before it is made).
+LoadedModel loadModelWithShapes(const std::string& path, const PoseStep& pose = nullptr,
+                                const FileReader& read = nullptr);
 
 /// Shapes each joint that has standards at the body's current posture; returns a note for
 /// each orientation outside the standards, in order. ModelErrors name `path`.

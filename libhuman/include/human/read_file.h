@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 
 #include "human/errors.h"
@@ -12,5 +13,10 @@ namespace human {
 /// `maxBytes` (each reader sets the limit its format needs) with ParseError
 /// "path:1:1: what is wrong", calling the file `what` ("a posture file").
 std::string readFile(const std::string& path, size_t maxBytes, const char* what);
+
+/// Reads a file as readFile() does (empty: readFile itself). A save checks what it is about
+/// to write by loading through one that reads the new files in place of the old.
+using FileReader =
+    std::function<std::string(const std::string& path, size_t maxBytes, const char* what)>;
 
 }  // namespace human

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "human/body.h"
+#include "human/read_file.h"
 
 namespace human {
 
@@ -84,6 +85,19 @@ class JointShapes {
 
   /// SHAPE at the body's posture, written into the two segments (when enabled).
   std::vector<ShapeClamp> apply(Body& body) const;
+  /// The two segments' state in the terms of the standards (mirrored back when `mirrored`):
+  /// what a standard made from the body as it is would hold.
+  std::vector<double> stateOf(const Body& body) const;
+  /// Writes a state in the standards' terms into the two segments (mirrored when `mirrored`).
+  void setStateOf(Body& body, const std::vector<double>& state) const;
+  /// The standard whose key is `key` (within 1e-9 radians in every parameter), or -1.
+  int standardAt(const Eigen::VectorXd& key) const;
+  /// The parent's and the child's posture angles with the joint at `key` (the other angles as
+  /// the body has them): the inverse of orientationOf().
+  void posesAt(const Body& body, const Eigen::VectorXd& key, Eigen::Vector3d* parentPose,
+               Eigen::Vector3d* childPose) const;
+  /// The joint's name for people ("right knee"); the child's name when empty.
+  std::string label;
 
   /// Thesis 6.2: a new standard at a new orientation, interpolated from the existing ones,
   /// to be edited and added with addStandard().
@@ -106,6 +120,8 @@ class JointShapes {
   std::vector<double> radialShape(const Eigen::VectorXd& q) const;
 };
 
+/// "rx 80, parent_rz -10": a key as the status strip shows it (degrees, 6 digits).
+std::string keyText(const JointShapes& js, const Eigen::VectorXd& key);
 /// Reads a standard-shape file (docs/formats/shapes.md); the result is prepared. Throws
 /// ParseError ("file:line:column: what") on bad input.
 JointShapes loadJointShapes(const std::string& path);
@@ -119,7 +135,8 @@ void checkJointShapesFit(const JointShapes& shapes, const Body& body);
 
 /// Loads the standard-shape files a model refers to (Body::jointShapes), resolved relative to
 /// the model file's folder, checked against the body. Throws ParseError naming the place.
-std::vector<JointShapes> loadBodyJointShapes(const Body& body, const std::string& modelPath);
+std::vector<JointShapes> loadBodyJointShapes(const Body& body, const std::string& modelPath,
+                                             const FileReader& read = nullptr);
 
 /// Applies every enabled joint's SHAPE at the body's posture; returns all clamps, in order.
 std::vector<ShapeClamp> applyJointShapes(Body& body, const std::vector<JointShapes>& joints);
