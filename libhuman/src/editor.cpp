@@ -20,11 +20,6 @@ constexpr double kMaxScale = 20;
 constexpr double kMaxOffset = 5;  // m, for tz and point coordinates
 constexpr double kMaxTilt = radians(85.0);
 
-double wrapAngle(double a) {
-  a = std::remainder(a, 2 * M_PI);  // in [-pi, pi]
-  return a == -M_PI ? M_PI : a;
-}
-
 bool sameLimit(const Limit& a, const Limit& b) {
   if (a.has_value() != b.has_value()) return false;
   return !a || (a->first == b->first && a->second == b->second);
@@ -35,44 +30,7 @@ bool sameRing(const Ring& a, const Ring& b) {
          a.points == b.points;
 }
 
-// The chain holding a segment and the position of its first ring in the chain's table.
-bool findChain(const Body& body, int segment, Chain& out, int& firstRing) {
-  for (Chain& c : body.chains()) {
-    for (size_t k = 0; k < c.rings.size(); ++k) {
-      if (c.rings[k].segment == segment) {
-        firstRing = static_cast<int>(k);
-        out = std::move(c);
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
 }  // namespace
-
-std::optional<Ring> ringBetween(const Body& body, int segment, int a) {
-  Chain chain;
-  int first = 0;
-  if (!findChain(body, segment, chain, first)) return std::nullopt;
-  const Segment& s = body.segment(segment);
-  const std::vector<Eigen::Isometry3d> world = body.worldTransforms();
-  const ChainTable t = chainTable(body, chain, world);
-  const int ia = first + a;
-  const Ring &ra = s.rings[a], &rb = s.rings[a + 1];
-  Ring g;
-  g.tz = (ra.tz + rb.tz) / 2;
-  g.tilt = (ra.tilt + rb.tilt) / 2;
-  g.twist = wrapAngle(ra.twist + wrapAngle(rb.twist - ra.twist) / 2);
-  const Eigen::Affine3d toRing = (world[segment] * g.transform()).inverse();
-  for (int j = 0; j < t.points; ++j) {
-    const Eigen::Vector3d p = cardinalCurve(t.at(ia - 1, j), t.at(ia, j), t.at(ia + 1, j),
-                                            t.at(ia + 2, j), 0.5, body.tension);
-    const Eigen::Vector3d q = toRing * p;
-    g.points.emplace_back(q.x(), q.y());
-  }
-  return g;
-}
 
 Editor::Editor(Body body) : body_(std::move(body)) {}
 
@@ -84,6 +42,7 @@ void Editor::begin(const std::string& label) {
   // command's change record names.
   snapshot_ = body_;
   label_ = label;
+  notice_.clear();
   inCommand_.clear();
   if (!joints_.empty()) jointsSnapshot_ = joints_;
   snapshotStandards_ = standardsRevision_;
@@ -379,8 +338,12 @@ bool Editor::moveRing(int segment, int ring, double dtz, double dtilt, double sy
   const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Shape);
   const Segment before = s;
   Ring& g = s.rings[ring];
-  // A reflection x -> -x leaves a rotation about x as it is: the tilt needs no change.
-  g.tz = std::clamp(g.tz + dtz, -kMaxOffset, kMaxOffset);
+  // A reflection x -> -x leaves a rotation about x as it is: the tilt needs no change. The
+  // ring stops short of its neighbours along the chain (rings keep their order).
+  const auto [low, high] = ringRoom(body_, src, ring);
+  const double wanted = std::clamp(g.tz + dtz, -kMaxOffset, kMaxOffset);
+  g.tz = low < high ? std::clamp(wanted, std::min(low, g.tz), std::max(high, g.tz)) : g.tz;
+  notice_ = g.tz != wanted ? "the ring stops at its neighbour (rings keep their order)" : "";
   g.tilt = std::clamp(g.tilt + dtilt, -kMaxTilt, kMaxTilt);
   g.sy = std::clamp(g.sy * syFactor, 0.0, kMaxScale);
   if (!finishShape(src, before, ring)) return false;

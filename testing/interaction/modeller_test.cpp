@@ -241,7 +241,10 @@ TEST_F(Replay, MoveRingThroughAControlPointsMenu) {
   play("move_ring");
   ASSERT_EQ(m().mode(), Mode::MoveRing);
   const human::Ring& r = body().segment(thigh).rings[2];
-  EXPECT_NEAR(r.tz, before.tz + 20 * px, 1e-12);
+  // 20 pixels up would pass ring 3: the ring stops 1 mm short of it.
+  const double room = body().segment(thigh).rings[3].tz - 0.001;
+  EXPECT_GT(before.tz + 20 * px, room);
+  EXPECT_NEAR(r.tz, room, 1e-12);
   EXPECT_NEAR(r.tilt / kDeg, 5, 1e-9);
   EXPECT_NEAR(r.sy, before.sy * 1.05, 1e-12);
   EXPECT_EQ(r.points, before.points);

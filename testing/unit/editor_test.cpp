@@ -361,3 +361,50 @@ TEST(Editor, ASavedCopyElsewhereStillFindsItsStandardShapes) {
   EXPECT_EQ(relocatedModel(b, "/d/a.json", "/d/b.json").jointShapes[0].file,
             "right_knee.shapes.json");
 }
+
+TEST(Editor, MoveRingStopsShortOfItsNeighboursAlongTheChain) {
+  Editor e(figure());
+  const int thigh = e.body().find("right_thigh");
+  const double next = e.body().segment(thigh).rings[3].tz;
+  ASSERT_TRUE(e.moveRing(thigh, 2, 1.0, 0, 1));
+  EXPECT_NEAR(e.body().segment(thigh).rings[2].tz, next - 0.001, 1e-12);
+  EXPECT_EQ(e.notice(), "the ring stops at its neighbour (rings keep their order)");
+  ASSERT_TRUE(e.moveRing(thigh, 2, -0.01, 0, 1));
+  EXPECT_EQ(e.notice(), "") << "a step with room says nothing";
+  // The thigh's first ring stops above the hip's last ring (another segment's frame).
+  ASSERT_TRUE(e.moveRing(thigh, 0, -1.0, 0, 1));
+  const Body& b = e.body();
+  const int hip = b.find("right_hip");
+  const auto w = b.worldTransforms();
+  const Vector3d hipLast =
+      w[thigh].inverse() * (w[hip] * b.segment(hip).rings.back().transform().translation());
+  EXPECT_NEAR(b.segment(thigh).rings[0].tz, hipLast.z() + 0.001, 1e-9);
+}
+
+TEST(Editor, DragPointIn3DFitsTheRingsTiltAndIsMovePointWithinThePlane) {
+  Editor free(figure()), plain(figure());
+  const int head = free.body().find("head");
+  // Within the ring's plane the 3-D drag is the plain one.
+  const Vector3d inPlane(0.01, -0.004, 0);  // ring 2 of the head has no tilt
+  ASSERT_EQ(free.body().segment(head).rings[2].tilt, 0);
+  ASSERT_TRUE(free.movePointFree(head, 2, 1, inPlane));
+  ASSERT_TRUE(plain.movePoint(head, 2, 1, inPlane));
+  for (int j = 0; j < static_cast<int>(free.body().segment(head).rings[2].points.size()); ++j) {
+    EXPECT_LT(
+        (free.body().segment(head).rings[2].point(j) - plain.body().segment(head).rings[2].point(j))
+            .norm(),
+        1e-12);
+  }
+  // Off the plane: the ring tilts towards the point, which comes up nearer where it was put.
+  const Ring before = free.body().segment(head).rings[2];
+  const Vector3d target = before.point(0) + Vector3d(0, 0, 0.02);
+  ASSERT_TRUE(free.movePointFree(head, 2, 0, Vector3d(0, 0, 0.02)));
+  const Ring& after = free.body().segment(head).rings[2];
+  EXPECT_GT(std::abs(after.tilt) + std::abs(after.tz - before.tz), 1e-4);
+  EXPECT_LT((after.point(0) - target).norm(), 0.02 * 0.95);
+  EXPECT_GT(after.point(0).z(), before.point(0).z() + 0.002);
+  // Too far off the plane to stay a ring.
+  EXPECT_FALSE(free.movePointFree(head, 2, 0, Vector3d(0, 0, 5)));
+  EXPECT_NE(free.message().find("85 degrees"), std::string::npos) << free.message();
+  EXPECT_TRUE(free.undo());
+}

@@ -18,10 +18,17 @@ constexpr int kDepthStepPixels = 5;  // DRAG POINT's buttons
 double zoomFactor(int sign) { return sign > 0 ? kZoomStep : 1 / kZoomStep; }
 
 // Moves the picked control point by a world displacement.
-void movePickedPoint(Modeller& m, const Eigen::Vector3d& world) {
+// `free`: in 3-D, off the ring's plane, whose tilt is then fitted again (shift held).
+void movePickedPoint(Modeller& m, const Eigen::Vector3d& world, bool free = false) {
   const Selection& s = m.selection();
   const Eigen::Isometry3d& w = m.scene().world()[s.segment];
-  m.editor().movePoint(s.segment, s.ring, s.point, w.linear().transpose() * world);
+  const Eigen::Vector3d d = w.linear().transpose() * world;
+  human::Editor& e = m.editor();
+  if (!free) {
+    e.movePoint(s.segment, s.ring, s.point, d);
+  } else if (!e.movePointFree(s.segment, s.ring, s.point, d)) {
+    m.say("DRAG POINT in 3-D: " + e.message());
+  }
 }
 
 }  // namespace
@@ -66,10 +73,11 @@ void dragMoveJoint(Modeller& m, int dx, int dy, bool) {
   m.editor().rotateJoint(m.selection().segment, Eigen::Vector3d(dy, dx, 0) * kAnglePerPixel);
 }
 
-void dragPoint(Modeller& m, int dx, int dy, bool) {
+void dragPoint(Modeller& m, int dx, int dy, bool shift) {
   const ViewBasis b = m.navigation().basis(m.activeView());
   const Eigen::Vector3d at = m.scene().anchor(m.selection());
-  movePickedPoint(m, (b.right * dx + b.up * dy) * m.navigation().pixelSize(m.activeView(), at));
+  movePickedPoint(m, (b.right * dx + b.up * dy) * m.navigation().pixelSize(m.activeView(), at),
+                  shift);
 }
 
 void dragChangeSegment(Modeller& m, int dx, int dy, bool) {
@@ -81,6 +89,7 @@ void dragMoveRing(Modeller& m, int dx, int dy, bool) {
   const Selection& s = m.selection();
   const double size = m.navigation().pixelSize(m.activeView(), m.scene().anchor(s));
   m.editor().moveRing(s.segment, s.ring, dy * size, dx * kAnglePerPixel, 1);
+  if (!m.editor().notice().empty()) m.say("MOVE RING: " + m.editor().notice());
 }
 
 void dragChangeRing(Modeller& m, int dx, int dy, bool) {

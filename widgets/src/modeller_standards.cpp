@@ -9,7 +9,10 @@ namespace human::widgets {
 void Modeller::noteStandards() {
   if (editor().standardsRevision() == standardsSeen_) return;
   standardsSeen_ = editor().standardsRevision();
-  if (!editor().standardsNote().empty()) message_ = editor().standardsNote();
+  // What the edit met (a ring stopped at its neighbour) says more than where it went.
+  if (!editor().standardsNote().empty() && editor().notice().empty()) {
+    message_ = editor().standardsNote();
+  }
 }
 
 void Modeller::standards(StandardsAction action) {

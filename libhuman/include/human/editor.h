@@ -114,7 +114,12 @@ class Editor {
   /// DRAG POINT: moves point j of ring r by `delta` given in the segment's frame. Points live in
   /// their ring's plane, so the part of `delta` along the ring's normal is dropped.
   bool movePoint(int segment, int ring, int point, const Eigen::Vector3d& delta);
-  /// MOVE RING: moves the ring's centre along the segment, tilts it, scales its depth (sy).
+  /// DRAG POINT in 3-D (thesis 7.2): the point moves by the whole of `delta` (segment frame);
+  /// the ring's plane (tz, tilt) is fitted again to its points by least squares and each point
+  /// is put in it. Refused when the ring would tilt past 85 degrees or has no size.
+  bool movePointFree(int segment, int ring, int point, const Eigen::Vector3d& delta);
+  /// MOVE RING: moves the ring's centre along the segment, tilts it, scales its depth (sy). The
+  /// centre stops 1 mm short of the neighbouring rings along the chain (notice() says so).
   bool moveRing(int segment, int ring, double dtz, double dtilt, double syFactor);
   /// CHANGE RING: expands (sx and sy), twists, and scales the width (sx) alone.
   bool changeRing(int segment, int ring, double expandFactor, double dtwist, double sxFactor);
@@ -131,6 +136,8 @@ class Editor {
 
   /// Why the last refused edit was refused ("" after a successful one).
   const std::string& message() const { return message_; }
+  /// What the last MOVE RING met and did instead ("the ring stops at its neighbour ..."), or "".
+  const std::string& notice() const { return notice_; }
 
   /// True when every number in the body is finite.
   static bool allFinite(const Body& body);
@@ -194,7 +201,7 @@ class Editor {
   uint64_t revision_ = 0, topologyRevision_ = 0;
   bool mirrorPosture_ = false;
   ShapeHook shapeHook_;
-  std::string message_;
+  std::string message_, notice_;
   std::vector<JointShapes> joints_, jointsSnapshot_;
   std::vector<int> groups_;
   uint64_t standardsRevision_ = 0, snapshotStandards_ = 0, serial_ = 0;
