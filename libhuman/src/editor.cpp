@@ -292,24 +292,33 @@ void Editor::syncMirrorsOf(int segment, int ring, BodyChange& change) {
   }
 }
 
-bool Editor::movePoint(int segment, int ring, int point, const Eigen::Vector3d& delta) {
+bool Editor::pointMotion(int segment, int ring, int point, const Eigen::Vector3d& delta, int& src,
+                         int& j, Eigen::Vector3d& d) {
   if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
-  const int src = editTarget(segment);
-  Segment& s = body_.segment(src);
+  src = editTarget(segment);
+  const Segment& s = body_.segment(src);
   if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
-  Ring& g = s.rings[ring];
-  const int n = static_cast<int>(g.points.size());
+  const int n = static_cast<int>(s.rings[ring].points.size());
   if (point < 0 || point >= n) return refuse("no such point");
   if (!delta.allFinite()) return refuse("the motion is not finite");
-  const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Shape);
   // A mirrored segment's frame is the reflection x -> -x of its source's, and its point j is the
   // source's point n - j.
-  Eigen::Vector3d d = delta;
-  int j = point;
+  d = delta;
+  j = point;
   if (src != segment) {
     d.x() = -d.x();
     j = (n - point) % n;
   }
+  return true;
+}
+
+bool Editor::movePoint(int segment, int ring, int point, const Eigen::Vector3d& delta) {
+  int src, j;
+  Eigen::Vector3d d;
+  if (!pointMotion(segment, ring, point, delta, src, j, d)) return false;
+  Segment& s = body_.segment(src);
+  Ring& g = s.rings[ring];
+  const ShapedEdit shaped = startShapedEdit(segment, ShapeEditKind::Shape);
   // The ring plane's two axes, scaled: least squares drops the part along the normal.
   const Eigen::Matrix<double, 3, 2> a = g.transform().linear().leftCols<2>();
   const Eigen::Matrix2d normal = a.transpose() * a;

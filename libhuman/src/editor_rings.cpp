@@ -67,21 +67,13 @@ std::optional<Ring> ringBetween(const Body& body, int segment, int a) {
 }
 
 bool Editor::movePointFree(int segment, int ring, int point, const Eigen::Vector3d& delta) {
-  if (segment < 0 || segment >= body_.size()) return refuse("no such segment");
-  const int src = editTarget(segment);
+  int src, j;
+  Eigen::Vector3d d;
+  if (!pointMotion(segment, ring, point, delta, src, j, d)) return false;
   Segment& s = body_.segment(src);
-  if (ring < 0 || ring >= static_cast<int>(s.rings.size())) return refuse("no such ring");
   Ring& g = s.rings[ring];
   const int n = static_cast<int>(g.points.size());
-  if (point < 0 || point >= n) return refuse("no such point");
-  if (!delta.allFinite()) return refuse("the motion is not finite");
   if (std::abs(g.sx * g.sy) < 1e-12) return refuse("this ring has no size (a pole)");
-  Eigen::Vector3d d = delta;
-  int j = point;
-  if (src != segment) {
-    d.x() = -d.x();
-    j = (n - point) % n;
-  }
   // The ring's points in the segment's frame, the dragged one moved off the plane.
   std::vector<Eigen::Vector3d> p(n);
   for (int i = 0; i < n; ++i) p[i] = g.point(i);

@@ -166,6 +166,9 @@ class Editor {
   void finishShapedEdit(const ShapedEdit& e, ShapeEditKind kind, int ring = -1,
                         double lengthFactor = 1, double girth = 1, double depth = 1);
   int editTarget(int segment) const;
+  // The checks of both point drags; the edited segment, point and motion in its terms.
+  bool pointMotion(int segment, int ring, int point, const Eigen::Vector3d& delta, int& src, int& j,
+                   Eigen::Vector3d& d);
   void storeStandards(int joint, JointShapes next);
   // Puts the joint's rings as they are into `next`'s standard at the joint's orientation (or a
   // new one there); returns what it did, for standardsNote().
