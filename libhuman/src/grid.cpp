@@ -27,9 +27,55 @@ bool shownIn(const std::vector<char>& show, int s) {
   return show.empty() || (s < static_cast<int>(show.size()) && show[s]);
 }
 
+// Where appendChain puts the curves of a chain: at the end of a GridCurves.
+struct Append {
+  GridCurves& g;
+  int next() const { return static_cast<int>(g.points.size()); }
+  void point(const Eigen::Vector3d& p) { g.points.push_back(p); }
+  void curve(const GridCurves::Curve& c) { g.curves.push_back(c); }
+};
+
+// Or over the chain's own samples, in place, noting which curves changed; the layout must come
+// out as it was (`same` says whether it did).
+struct Overwrite {
+  GridCurves& g;
+  const GridCurves::ChainSpan& span;
+  const std::vector<char>& moved;  // per segment: its placement changed
+  int at = span.firstPoint, curveAt = span.firstCurve;
+  bool same = true, changed = false;
+  int next() const { return at; }
+  void point(const Eigen::Vector3d& p) {
+    if (at < span.firstPoint + span.pointCount) {
+      Eigen::Vector3d& q = g.points[at];
+      changed = changed || q != p;
+      q = p;
+    } else {
+      same = false;
+    }
+    ++at;
+  }
+  void curve(const GridCurves::Curve& c) {
+    if (curveAt < span.firstCurve + span.curveCount) {
+      GridCurves::Curve& o = g.curves[curveAt];
+      same = same && o.segment == c.segment && o.ring == c.ring && o.point == c.point &&
+             o.first == c.first && o.count == c.count && o.closed == c.closed;
+      o.changed = changed || moved[c.segment];
+    } else {
+      same = false;
+    }
+    ++curveAt;
+    changed = false;
+  }
+  bool done() const {
+    return same && at == span.firstPoint + span.pointCount &&
+           curveAt == span.firstCurve + span.curveCount;
+  }
+};
+
 // Appends the curves of one chain: its ring curves, then each segment's vertical curves.
+template <class Out>
 void appendChain(const Body& body, const Chain& chain, const ChainTable& t, int samples,
-                 const SampleWeights& sample, const std::vector<char>& show, GridCurves& g) {
+                 const SampleWeights& sample, const std::vector<char>& show, Out& out) {
   const int m = t.rings, n = t.points;
   for (int i = 0; i < m; ++i) {
     const Chain::RingRef& ref = chain.rings[i];
@@ -38,15 +84,15 @@ void appendChain(const Body& body, const Chain& chain, const ChainTable& t, int 
     GridCurves::Curve c;
     c.segment = ref.segment;
     c.ring = ref.ring;
-    c.first = static_cast<int>(g.points.size());
+    c.first = out.next();
     c.closed = true;
     for (int j = 0; j < n; ++j) {
-      for (int k = 0; k < samples; ++k) {
-        g.points.push_back(sample(t.at(i, j - 1), t.at(i, j), t.at(i, j + 1), t.at(i, j + 2), k));
-      }
+      const Eigen::Vector3d &a = t.at(i, j - 1), &b = t.at(i, j), &d = t.at(i, j + 1),
+                            &e = t.at(i, j + 2);
+      for (int k = 0; k < samples; ++k) out.point(sample(a, b, d, e, k));
     }
-    c.count = static_cast<int>(g.points.size()) - c.first;
-    g.curves.push_back(c);
+    c.count = out.next() - c.first;
+    out.curve(c);
   }
 
   // Spans [i, i+1] belong to the segment of ring i; a segment's spans are consecutive.
@@ -63,15 +109,15 @@ void appendChain(const Body& body, const Chain& chain, const ChainTable& t, int 
       GridCurves::Curve c;
       c.segment = s;
       c.point = j;
-      c.first = static_cast<int>(g.points.size());
+      c.first = out.next();
       for (int i = begin; i < end; ++i) {
         const int last = i + 1 == end ? samples : samples - 1;
-        for (int k = 0; k <= last; ++k) {
-          g.points.push_back(sample(t.at(i - 1, j), t.at(i, j), t.at(i + 1, j), t.at(i + 2, j), k));
-        }
+        const Eigen::Vector3d &a = t.at(i - 1, j), &b = t.at(i, j), &d = t.at(i + 1, j),
+                              &e = t.at(i + 2, j);
+        for (int k = 0; k <= last; ++k) out.point(sample(a, b, d, e, k));
       }
-      c.count = static_cast<int>(g.points.size()) - c.first;
-      g.curves.push_back(c);
+      c.count = out.next() - c.first;
+      out.curve(c);
     }
   }
 }
@@ -100,7 +146,8 @@ GridCurves gridCurves(const Body& body, const std::vector<Eigen::Isometry3d>& wo
     GridCurves::ChainSpan span;
     span.firstPoint = static_cast<int>(g.points.size());
     span.firstCurve = static_cast<int>(g.curves.size());
-    appendChain(body, chain, chainTable(body, chain, world), g.samples, sample, show, g);
+    Append out{g};
+    appendChain(body, chain, chainTable(body, chain, world), g.samples, sample, show, out);
     span.pointCount = static_cast<int>(g.points.size()) - span.firstPoint;
     span.curveCount = static_cast<int>(g.curves.size()) - span.firstCurve;
     span.chain = std::move(chain);
@@ -117,21 +164,19 @@ bool updateGridCurves(const Body& body, const std::vector<Eigen::Isometry3d>& wo
   }
   const std::vector<char> moved = change.moved(body);
   const SampleWeights sample(g.samples, body.tension);
-  GridCurves scratch;
+  ChainTable table;
   for (GridCurves::ChainSpan& span : g.chains) {
     bool dirty = false;
     for (int s : span.chain.segments) dirty = dirty || moved[s] || change.segmentShaped(s);
     if (!dirty) continue;
-    scratch.points.clear();
-    scratch.curves.clear();
-    appendChain(body, span.chain, chainTable(body, span.chain, world), g.samples, sample, g.show,
-                scratch);
-    if (static_cast<int>(scratch.points.size()) != span.pointCount) {
+    chainTable(body, span.chain, world, table);
+    Overwrite out{g, span, moved};
+    appendChain(body, span.chain, table, g.samples, sample, g.show, out);
+    if (!out.done()) {
       // A ring became a pole or stopped being one: the layout changed.
       g = gridCurves(body, world, g.samples, g.show);
       return true;
     }
-    std::copy(scratch.points.begin(), scratch.points.end(), g.points.begin() + span.firstPoint);
     span.dirty = true;
   }
   return false;

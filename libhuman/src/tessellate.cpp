@@ -9,11 +9,6 @@
 
 namespace human {
 
-const Eigen::Vector3d& ChainTable::at(int ring, int point) const {
-  const int j = ((point % points) + points) % points;
-  return p[static_cast<size_t>(ring + 1) * points + j];
-}
-
 namespace {
 
 // The phantom ring beyond a pole: the neighbouring ring turned half way round, so that each
@@ -39,6 +34,12 @@ bool isPoleRing(const Body& body, const Chain::RingRef& r) {
 ChainTable chainTable(const Body& body, const Chain& chain,
                       const std::vector<Eigen::Isometry3d>& world) {
   ChainTable t;
+  chainTable(body, chain, world, t);
+  return t;
+}
+
+void chainTable(const Body& body, const Chain& chain, const std::vector<Eigen::Isometry3d>& world,
+                ChainTable& t) {
   t.rings = static_cast<int>(chain.rings.size());
   const auto& r0 = chain.rings.front();
   t.points = static_cast<int>(body.segment(r0.segment).rings[r0.ring].points.size());
@@ -75,7 +76,6 @@ ChainTable chainTable(const Body& body, const Chain& chain,
   }
   t.segmentOfRing[0] = t.segmentOfRing[1];
   t.segmentOfRing[m + 1] = t.segmentOfRing[m];
-  return t;
 }
 
 PatchControl extractPatch(const ChainTable& t, int i, int j) {

@@ -27,9 +27,8 @@ GridHalves::GridHalves(const Eigen::Isometry3d& segmentWorld, double length,
   normal_ = along ? e : across;
 }
 
-bool GridHalves::front(const Eigen::Vector3d& point) const {
-  if (!camera_.parallel) return onFrontHalf(point, world_, length_, camera_);
-  return (point - origin_).dot(normal_) > 0;
+bool GridHalves::perspectiveFront(const Eigen::Vector3d& point) const {
+  return onFrontHalf(point, world_, length_, camera_);
 }
 
 }  // namespace human::widgets

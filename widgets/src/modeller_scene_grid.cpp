@@ -29,18 +29,34 @@ void ModellerScene::rebuildGrid() {
 }
 
 void ModellerScene::updateGridPoints() {
-  // The layout is the same: only the points of the chains evaluated again, and their colours.
+  // The layout is the same: only the curves of the chains evaluated again whose samples or
+  // segment moved are copied, and coloured again.
   vtkPoints* pts = gridData_->GetPoints();
   float* p = static_cast<float*>(pts->GetVoidPointer(0));
+  bool any = false;
   for (human::GridCurves::ChainSpan& span : grid_.chains) {
     if (!span.dirty) continue;
-    for (int i = span.firstPoint; i < span.firstPoint + span.pointCount; ++i) {
-      for (int k = 0; k < 3; ++k) p[3 * i + k] = static_cast<float>(grid_.points[i][k]);
-    }
-    recolour(span.firstCurve, span.firstCurve + span.curveCount);
     span.dirty = false;
+    const int end = span.firstCurve + span.curveCount;
+    for (int c = span.firstCurve; c < end;) {
+      if (!grid_.curves[c].changed) {
+        ++c;
+        continue;
+      }
+      // A run of changed curves: their samples are consecutive.
+      int last = c;
+      while (last < end && grid_.curves[last].changed) ++last;
+      const int first = grid_.curves[c].first;
+      const int stop = grid_.curves[last - 1].first + grid_.curves[last - 1].count;
+      for (int i = first; i < stop; ++i) {
+        for (int k = 0; k < 3; ++k) p[3 * i + k] = static_cast<float>(grid_.points[i][k]);
+      }
+      recolour(c, last);
+      any = true;
+      c = last;
+    }
   }
-  pts->Modified();
+  if (any) pts->Modified();
 }
 
 void ModellerScene::updateGrid() {
@@ -108,10 +124,11 @@ void ModellerScene::recolourView(int v, int firstCurve, int endCurve) {
   for (int curve = firstCurve; curve < endCurve; ++curve) {
     const human::GridCurves::Curve& cu = grid_.curves[curve];
     const GridHalves halves(written_[cu.segment], body.segment(cu.segment).length, eye);
-    for (int c = curveFirstCell_[curve]; c < curveFirstCell_[curve + 1]; ++c) {
-      const int k = c - curveFirstCell_[curve];
+    const int cellBegin = curveFirstCell_[curve], cellEnd = curveFirstCell_[curve + 1];
+    for (int c = cellBegin; c < cellEnd; ++c) {
+      const int k = c - cellBegin, k1 = k + 1 == cu.count ? 0 : k + 1;
       const float* fa = p + 3 * (cu.first + k);
-      const float* fb = p + 3 * (cu.first + (k + 1) % cu.count);
+      const float* fb = p + 3 * (cu.first + k1);
       const Eigen::Vector3d mid =
           (Eigen::Vector3d(fa[0], fa[1], fa[2]) + Eigen::Vector3d(fb[0], fb[1], fb[2])) / 2;
       const unsigned char* colour = halves.front(mid) ? kGridFront : kGridBack;

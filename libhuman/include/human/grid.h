@@ -16,6 +16,9 @@ struct GridCurves {
     int point = -1;    ///< point index for a vertical curve, -1 for a ring curve
     int first = 0, count = 0;  ///< the curve's samples in `points`
     bool closed = false;       ///< ring curves are closed
+    /// Set by updateGridCurves on the curves of the chains it evaluated again: whether the
+    /// samples or the segment's placement changed (the caller need not look at the others).
+    bool changed = true;
   };
   std::vector<Eigen::Vector3d> points;
   std::vector<Curve> curves;

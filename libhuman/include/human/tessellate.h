@@ -19,12 +19,19 @@ struct ChainTable {
   std::vector<Eigen::Vector3d> p;  ///< (m + 2) x n, row r + 1 is ring r
   std::vector<int> segmentOfRing;  ///< m + 2 entries
   bool closedStart = false, closedEnd = false;
-  const Eigen::Vector3d& at(int ring, int point) const;  ///< ring in -1..m, point taken mod n
+  /// Ring in -1..m, point taken mod n.
+  const Eigen::Vector3d& at(int ring, int point) const {
+    const int j = ((point % points) + points) % points;
+    return p[static_cast<size_t>(ring + 1) * points + j];
+  }
 };
 
 /// Builds the world-space table of a chain.
 ChainTable chainTable(const Body& body, const Chain& chain,
                       const std::vector<Eigen::Isometry3d>& world);
+/// The same into `t`, reusing its memory (for what is made again on every event).
+void chainTable(const Body& body, const Chain& chain, const std::vector<Eigen::Isometry3d>& world,
+                ChainTable& t);
 
 /// The 4 x 4 control points of patch (i, j) of a table: rings i-1..i+2 and points j-1..j+2
 /// taken modulo n (figure 4-7). Patch i spans ring i to ring i+1.

@@ -31,9 +31,13 @@ class GridHalves {
  public:
   GridHalves(const Eigen::Isometry3d& segmentWorld, double length, const GridCamera& camera);
   /// The same answer as onFrontHalf(point, segmentWorld, length, camera).
-  bool front(const Eigen::Vector3d& point) const;
+  bool front(const Eigen::Vector3d& point) const {
+    return camera_.parallel ? (point - origin_).dot(normal_) > 0 : perspectiveFront(point);
+  }
 
  private:
+  bool perspectiveFront(const Eigen::Vector3d& point) const;
+
   Eigen::Isometry3d world_;
   double length_;
   GridCamera camera_;
