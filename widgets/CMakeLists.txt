@@ -23,6 +23,7 @@ add_library(human_widgets
   src/modeller_menu.cpp
   src/modeller_scene.cpp
   src/modeller_scene_grid.cpp
+  src/modeller_scene_marks.cpp
   src/modeller_window.cpp
   src/commands.cpp
   src/help_text.cpp

@@ -64,6 +64,23 @@ void CursorGlyph::show(Shape shape, int x, int y) {
     return;
   }
   if (shape == Shape::None) return;
+  if (shape == drawn_) {
+    // The same glyph elsewhere: its points move by whole pixels, its cells stay.
+    vtkPoints* pts = lines_->GetPoints();
+    if (x == drawnX_ && y == drawnY_) return;
+    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) {
+      double p[3];
+      pts->GetPoint(i, p);
+      pts->SetPoint(i, p[0] + (x - drawnX_), p[1] + (y - drawnY_), p[2]);
+    }
+    pts->Modified();
+    drawnX_ = x;
+    drawnY_ = y;
+    return;
+  }
+  drawn_ = shape;
+  drawnX_ = x;
+  drawnY_ = y;
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> cells;
   vtkNew<vtkUnsignedCharArray> colours;

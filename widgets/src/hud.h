@@ -24,6 +24,8 @@ class CursorGlyph {
 
  private:
   Shape shape_ = Shape::None;
+  Shape drawn_ = Shape::None;  // the glyph lines_ holds, drawn at (drawnX_, drawnY_)
+  int drawnX_ = 0, drawnY_ = 0;
   vtkSmartPointer<vtkPolyData> lines_;
   vtkSmartPointer<vtkActor2D> actor_;
   vtkSmartPointer<vtkTextActor> letter_;

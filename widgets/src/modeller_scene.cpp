@@ -3,7 +3,6 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
-#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -39,12 +38,6 @@ vtkSmartPointer<vtkActor> lineActor(vtkPolyData* data, const double colour[3], d
   p->SetPointSize(pointSize);
   p->RenderPointsAsSpheresOn();
   return actor;
-}
-
-void addLine(vtkPoints* pts, vtkCellArray* cells, const Eigen::Vector3d& a,
-             const Eigen::Vector3d& b) {
-  const vtkIdType ids[2] = {pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data())};
-  cells->InsertNextCell(2, ids);
 }
 
 }  // namespace
@@ -227,7 +220,7 @@ void ModellerScene::write(const human::BodyChange& c) {
     }
     gridSeconds_ = secondsSince(t);
   }
-  updateSkeletonAndPoints(c.rebuild());
+  updateSkeletonAndPoints(c.rebuild() ? nullptr : &c);
   updateHighlight();
   applyVisibility();
 }
@@ -309,143 +302,6 @@ void ModellerScene::updateTriangles() {
   trianglesStale_ = false;
 }
 
-void ModellerScene::updateSkeletonAndPoints(bool rebuild) {
-  // Segments: a line from the proximal to the distal joint; cell data "segment".
-  vtkSmartPointer<vtkPoints> sp = floatPoints();
-  vtkNew<vtkCellArray> lines, dots;
-  std::vector<Eigen::Vector3d> joints;
-  auto addDot = [&](const Eigen::Vector3d& p, vtkIdType id) {
-    for (const Eigen::Vector3d& q : joints) {
-      if ((p - q).norm() < 1e-9) return;
-    }
-    joints.push_back(p);
-    dots->InsertNextCell(1, &id);
-  };
-  std::vector<int> lineSegment;
-  for (int i = 0; i < body_->size(); ++i) {
-    if (!shown(i)) continue;
-    const Eigen::Vector3d a = world_[i].translation();
-    const Eigen::Vector3d b = world_[i] * Eigen::Vector3d(0, 0, body_->segment(i).length);
-    const vtkIdType ia = sp->InsertNextPoint(a.data()), ib = sp->InsertNextPoint(b.data());
-    const vtkIdType ids[2] = {ia, ib};
-    lines->InsertNextCell(2, ids);
-    lineSegment.push_back(i);
-    addDot(a, ia);
-    addDot(b, ib);
-  }
-  vtkNew<vtkIntArray> segmentIds;
-  segmentIds->SetName("segment");
-  for (int s : lineSegment) segmentIds->InsertNextValue(s);
-  skeletonData_->SetPoints(sp);
-  skeletonData_->SetLines(lines);
-  jointsData_->SetPoints(sp);
-  jointsData_->SetVerts(dots);
-  skeletonData_->GetCellData()->Initialize();
-  skeletonData_->GetCellData()->AddArray(segmentIds);
-
-  // Control points; a pole ring (all its points at one place) is one dot.
-  std::vector<std::tuple<int, int, int>> ids;
-  std::vector<Eigen::Vector3d> at;
-  ids.reserve(pointIds_.size());
-  at.reserve(pointIds_.size());
-  for (int i = 0; i < body_->size(); ++i) {
-    if (!shown(i)) continue;
-    const human::Segment& s = body_->segment(i);
-    for (int r = 0; r < static_cast<int>(s.rings.size()); ++r) {
-      const human::Ring& ring = s.rings[r];
-      const bool pole = ring.sx == 0 && ring.sy == 0;
-      const int n = pole ? std::min<int>(1, ring.points.size()) : ring.points.size();
-      for (int j = 0; j < n; ++j) {
-        at.push_back(world_[i] * ring.point(j));
-        ids.emplace_back(i, r, j);
-      }
-    }
-  }
-  vtkPoints* old = pointsData_->GetPoints();
-  if (!rebuild && ids == pointIds_ && old && old->GetNumberOfPoints() == vtkIdType(at.size())) {
-    // The same dots: move them in place.
-    float* p = static_cast<float*>(old->GetVoidPointer(0));
-    for (size_t k = 0; k < at.size(); ++k) {
-      for (int c = 0; c < 3; ++c) p[3 * k + c] = static_cast<float>(at[k][c]);
-    }
-    old->Modified();
-    return;
-  }
-  vtkSmartPointer<vtkPoints> pp = floatPoints();
-  vtkNew<vtkCellArray> verts;
-  for (const Eigen::Vector3d& w : at) {
-    const vtkIdType id = pp->InsertNextPoint(w.data());
-    verts->InsertNextCell(1, &id);
-  }
-  pointIds_ = std::move(ids);
-  pointsData_->SetPoints(pp);
-  pointsData_->SetVerts(verts);
-}
-
-void ModellerScene::setHighlight(const Selection& s) {
-  highlighted_ = s;
-  updateHighlight();
-}
-
-void ModellerScene::updateHighlight() {
-  vtkSmartPointer<vtkPoints> pts = floatPoints();
-  vtkNew<vtkCellArray> lines, verts;
-  const Selection& s = highlighted_;
-  const bool valid = s.segment >= 0 && s.segment < body_->size();
-  if (valid && (s.kind == Selection::Kind::Segment || s.kind == Selection::Kind::VerticalCurve)) {
-    addLine(pts, lines, world_[s.segment].translation(),
-            world_[s.segment] * Eigen::Vector3d(0, 0, body_->segment(s.segment).length));
-  }
-  if (valid && s.kind != Selection::Kind::Segment) {
-    // The ring curve (for a ring or a point) or the vertical curve.
-    for (const human::GridCurves::Curve& c : grid_.curves) {
-      if (c.segment != s.segment || hidden_.count({c.segment, c.ring, c.point})) continue;
-      const bool match = s.kind == Selection::Kind::VerticalCurve
-                             ? (c.ring < 0 && c.point == s.point)
-                             : (c.ring == s.ring && c.point < 0);
-      if (!match) continue;
-      // The curve's points are in the data's frame; the highlight is drawn in the world.
-      const int segments = c.closed ? c.count : c.count - 1;
-      for (int k = 0; k < segments; ++k) {
-        addLine(pts, lines, motion_ * grid_.points[c.first + k],
-                motion_ * grid_.points[c.first + (k + 1) % c.count]);
-      }
-    }
-  }
-  if (valid && s.kind == Selection::Kind::Point) {
-    const Eigen::Vector3d p = anchor(s);
-    const vtkIdType id = pts->InsertNextPoint(p.data());
-    verts->InsertNextCell(1, &id);
-  }
-  highlightData_->SetPoints(pts);
-  highlightData_->SetLines(lines);
-  highlightData_->SetVerts(verts);
-}
-
-void ModellerScene::setJointAxes(bool show, const Eigen::Isometry3d& fixed,
-                                 const Eigen::Isometry3d& turning, double size) {
-  axes_->SetVisibility(show);
-  if (!show) return;
-  vtkSmartPointer<vtkPoints> pts = floatPoints();
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetNumberOfComponents(3);
-  // The fixed axes in pale colours and longer, the turning ones in full colour.
-  const unsigned char pale[3][3] = {{255, 170, 170}, {170, 235, 170}, {170, 190, 255}};
-  const unsigned char full[3][3] = {{220, 30, 30}, {20, 150, 20}, {30, 60, 230}};
-  for (int frame = 0; frame < 2; ++frame) {
-    const Eigen::Isometry3d& f = frame == 0 ? fixed : turning;
-    const double len = frame == 0 ? 1.25 * size : size;
-    for (int a = 0; a < 3; ++a) {
-      addLine(pts, lines, f.translation(), f * Eigen::Vector3d(Eigen::Vector3d::Unit(a) * len));
-      colours->InsertNextTypedTuple(frame == 0 ? pale[a] : full[a]);
-    }
-  }
-  axesData_->SetPoints(pts);
-  axesData_->SetLines(lines);
-  axesData_->GetCellData()->SetScalars(colours);
-}
-
 void ModellerScene::setShownSegments(std::vector<char> shown) {
   if (shown == shown_) return;
   shown_ = std::move(shown);
@@ -459,7 +315,7 @@ void ModellerScene::setShownSegments(std::vector<char> shown) {
     updateSurface(unwritten);  // the rigid motion drawn by matrix, and the triangles shown
   }
   rebuildGrid();
-  updateSkeletonAndPoints(true);
+  updateSkeletonAndPoints(nullptr);
   updateHighlight();
 }
 
@@ -482,7 +338,7 @@ void ModellerScene::setDragDetail(bool dragging) {
     written_ = world_;
     updateSurface(unwritten);
     rebuildGrid();
-    if (!unwritten.empty()) updateSkeletonAndPoints(false);
+    if (!unwritten.empty()) updateSkeletonAndPoints(&unwritten);
     updateHighlight();
   }
   applyVisibility();

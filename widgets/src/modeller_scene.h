@@ -127,7 +127,12 @@ class ModellerScene {
   void updateGridPoints();  // the points of the chains updateGridCurves evaluated again
   void recolour(int firstCurve, int endCurve);
   void recolourView(int view, int firstCurve, int endCurve);
-  void updateSkeletonAndPoints(bool rebuild);
+  // The segment lines, joint dots and control points; `change` null: laid out afresh.
+  void updateSkeletonAndPoints(const human::BodyChange* change);
+  void updateSkeleton();
+  void updateControlPoints(const human::BodyChange* change);
+  // The dots of the segments `change` moved or shaped, in place; false when the layout changed.
+  bool moveControlPoints(const human::BodyChange& change);
   void updateHighlight();
   void applyVisibility();
   bool shown(int segment) const;
@@ -155,6 +160,10 @@ class ModellerScene {
   std::vector<int> curveFirstCell_;    // curve index -> its first line cell (one more at the end)
   std::vector<int> pointCell_;         // vertex cell -> (segment, ring, point) packed below
   std::vector<std::tuple<int, int, int>> pointIds_;
+  std::vector<int> pointFirst_;  // segment -> its first dot in pointIds_ (one more at the end)
+  std::vector<int> skeletonSegments_, jointDots_;  // the skeleton's lines and joint dots
+  int highlightLines_ = 0;
+  bool highlightDot_ = false;
   std::vector<char> shown_;
   std::set<std::tuple<int, int, int>> hidden_;  // (segment, ring, point) with -1 for "none"
   Selection highlighted_;
