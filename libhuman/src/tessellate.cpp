@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "geometry_util.h"
 #include "human/samples.h"
@@ -151,6 +150,11 @@ struct Tessellator::Impl {
   // Basis weights at the sample parameters, shared by every patch (SoA for vectorisation).
   std::vector<double> w[4], dw[4];
   std::vector<Eigen::Vector3d> qbuf, dqbuf;  // scratch rows for evaluate()
+  // Scratch of update() and apply(), kept so that an event allocates nothing.
+  std::vector<std::vector<char>> ringChangedBuf;
+  std::vector<char> localChangedBuf;
+  std::vector<Eigen::Isometry3d> worldBuf;
+  ChainTable tableBuf;
 
   explicit Impl(int s) : samples(s) {
     for (int k = 0; k < 4; ++k) {
@@ -376,6 +380,8 @@ struct Tessellator::Impl {
         pole(r == 0, n, T, q, dq, v0);
       } else if (T == 8) {
         row<8>(T, n, q, dq, v0);
+      } else if (T == 4) {
+        row<4>(T, n, q, dq, v0);
       } else {
         row<0>(T, n, q, dq, v0);
       }
@@ -480,8 +486,10 @@ const Mesh& Tessellator::update(const Body& body) {
   if (!d.built || !d.sameTopology(body)) return build(body);
   const int count = body.size();
   // Check only what changed since the last build: the rest was valid then.
-  std::vector<std::vector<char>> ringChanged(count);
-  std::vector<char> localChanged(count);
+  std::vector<std::vector<char>>& ringChanged = d.ringChangedBuf;
+  std::vector<char>& localChanged = d.localChangedBuf;
+  ringChanged.resize(count);
+  localChanged.assign(count, 0);
   for (int i = 0; i < count; ++i) {
     const Segment& s = body.segment(i);
     ringChanged[i].resize(s.rings.size());
@@ -501,8 +509,10 @@ const Mesh& Tessellator::update(const Body& body, const BodyChange& change) {
     return build(body);
   }
   const int count = body.size();
-  std::vector<std::vector<char>> ringChanged(count);
-  std::vector<char> localChanged(count);
+  std::vector<std::vector<char>>& ringChanged = d.ringChangedBuf;
+  std::vector<char>& localChanged = d.localChangedBuf;
+  ringChanged.resize(count);
+  localChanged.assign(count, 0);
   for (int i = 0; i < count; ++i) {
     const Segment& s = body.segment(i);
     if (s.rings.size() != d.snap[i].rings.size()) return build(body);
@@ -534,7 +544,8 @@ const Mesh& Tessellator::Impl::apply(Tessellator& self, const Body& body,
       if (pole != (d.snap[i].pole[r] != 0)) return self.build(body);
     }
   }
-  std::vector<Eigen::Isometry3d> world(count);
+  std::vector<Eigen::Isometry3d>& world = d.worldBuf;
+  world.resize(count);
   for (int i = 0; i < count; ++i) {
     const Eigen::Isometry3d local = localChanged[i] ? body.localTransform(i) : d.snap[i].local;
     if (localChanged[i] && !local.matrix().allFinite()) body.validate();  // throws, naming it
@@ -549,7 +560,7 @@ const Mesh& Tessellator::Impl::apply(Tessellator& self, const Body& body,
   d.written.clear();
   for (size_t c = 0; c < d.chains.size(); ++c) {
     const ChainInfo& ci = d.chains[c];
-    std::optional<ChainTable> table;
+    bool table = false;  // d.tableBuf holds this chain's table
     for (int b = 0; b + 1 < ci.m; ++b) {
       BandInfo& bi = d.bands[ci.firstBand + b];
       // The band's patches use rings b-1..b+2; the phantom rings beyond the ends come from the
@@ -563,8 +574,9 @@ const Mesh& Tessellator::Impl::apply(Tessellator& self, const Body& body,
       }
       d.stats.patchesTotal += ci.n;
       if (dirty) {
-        if (!table) table = chainTable(body, ci.chain, world);
-        d.evaluate(ci, *table, bi);
+        if (!table) chainTable(body, ci.chain, world, d.tableBuf);
+        table = true;
+        d.evaluate(ci, d.tableBuf, bi);
         bi.rigidMoves = 0;
         d.stats.patchesEvaluated += ci.n;
         d.wrote(bi.vertexBegin, bi.vertexEnd);

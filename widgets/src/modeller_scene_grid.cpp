@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "human/widgets/grid_colour.h"
 #include "modeller_scene.h"
@@ -121,9 +122,14 @@ void ModellerScene::recolourView(int v, int firstCurve, int endCurve) {
   }
   unsigned char* out = gridColours_[v]->GetPointer(0);
   bool changed = false;
+  std::optional<GridHalves> halves;  // of the segment of the curve before (they come in runs)
+  int halvesOf = -1;
   for (int curve = firstCurve; curve < endCurve; ++curve) {
     const human::GridCurves::Curve& cu = grid_.curves[curve];
-    const GridHalves halves(written_[cu.segment], body.segment(cu.segment).length, eye);
+    if (cu.segment != halvesOf) {
+      halves.emplace(written_[cu.segment], body.segment(cu.segment).length, eye);
+      halvesOf = cu.segment;
+    }
     const int cellBegin = curveFirstCell_[curve], cellEnd = curveFirstCell_[curve + 1];
     for (int c = cellBegin; c < cellEnd; ++c) {
       const int k = c - cellBegin, k1 = k + 1 == cu.count ? 0 : k + 1;
@@ -131,7 +137,7 @@ void ModellerScene::recolourView(int v, int firstCurve, int endCurve) {
       const float* fb = p + 3 * (cu.first + k1);
       const Eigen::Vector3d mid =
           (Eigen::Vector3d(fa[0], fa[1], fa[2]) + Eigen::Vector3d(fb[0], fb[1], fb[2])) / 2;
-      const unsigned char* colour = halves.front(mid) ? kGridFront : kGridBack;
+      const unsigned char* colour = halves->front(mid) ? kGridFront : kGridBack;
       if (std::equal(colour, colour + 3, out + 3 * c)) continue;
       std::copy(colour, colour + 3, out + 3 * c);
       changed = true;
