@@ -219,6 +219,12 @@ std::string Editor::keepHere(int joint, JointShapes& next, const char* verb) con
   const int at = next.standardAt(key);
   if (at >= 0) {
     next.standards[at].state = next.stateOf(body_);
+    // A drag's first motion adds the standard and the rest edit it: the whole drag added it.
+    const bool addedInCommand = static_cast<size_t>(joint) < jointsSnapshot_.size() &&
+                                jointsSnapshot_[joint].standardAt(key) < 0;
+    if (addedInCommand) {
+      return where + ": new standard added (" + countText(next.standards.size()) + ")";
+    }
     return where + ": standard " + std::to_string(at + 1) + " of " +
            std::to_string(next.standards.size()) + " " + verb;
   }

@@ -168,6 +168,28 @@ void holdItem(EventScript& e, const Places& at, const Eigen::Vector2i& p, int it
 
 void drag(EventScript& e, int dx, int dy, int steps) { e.glide(e.x() + dx, e.y() + dy, steps); }
 
+// Picks the right shank in SIDE and, for a bend, bends the knee that many degrees with MOVE
+// JOINT from the keyboard (0.5 degrees a pixel).
+void pickShank(hw::Modeller& m, EventScript& e, int bendDegrees = 0) {
+  const Places at(m);
+  const Eigen::Vector2i p = at.findSegment(View::Side, "right_shank");
+  e.move(p.x(), p.y());
+  e.click(Button::Left);
+  if (bendDegrees == 0) return;
+  e.key("j");
+  drag(e, 0, 2 * bendDegrees, bendDegrees / 5);
+  e.key("Return");
+}
+
+// DRAG POINT on the front control point of the right thigh's ring 3, released.
+void dragThighPoint(hw::Modeller& m, EventScript& e) {
+  const Places at(m);
+  const int j = at.frontPoint(View::Front, "right_thigh", 3);
+  holdFirst(e, at.findPoint(View::Front, "right_thigh", 3, j));
+  drag(e, 15, 10, 5);
+  e.release(Button::Left);
+}
+
 }  // namespace
 
 const std::vector<Scenario>& scenarios() {
@@ -349,6 +371,50 @@ const std::vector<Scenario>& scenarios() {
          holdFirst(e, at.findSegment(View::Front, "right_thigh"));
          drag(e, 0, 30, 6);
          e.release(Button::Left);
+       }},
+      {"standards_drag_point",
+       "knee bent to rx 60 (between standards); DRAG POINT on the thigh adds a standard there",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e, 60);
+         dragThighPoint(m, e);
+       }},
+      {"standards_every", "x: edits go into every standard; DRAG POINT on the thigh straight",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e);
+         e.key("x");
+         dragThighPoint(m, e);
+       }},
+      {"standards_add", "knee bent to rx 60; a adds a standard there",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e, 60);
+         e.key("a");
+       }},
+      {"standards_delete", "] poses the knee at rx 40; shift+a deletes that standard",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e);
+         e.key("bracketright");
+         e.key("A", false, true);
+       }},
+      {"standards_next", "] twice: the knee at its second and third standards (rx 40, rx 80)",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e);
+         e.key("bracketright");
+         e.key("bracketright");
+       }},
+      {"standards_previous", "knee bent to rx 50; [ poses it at the standard before (rx 40)",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e, 50);
+         e.key("bracketleft");
+       }},
+      {"standards_shape_off", "knee bent to rx 60; n: SHAPE off",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e, 60);
+         e.key("n");
+       }},
+      {"standards_interpolator", "shift+n: the knee's next interpolator",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e);
+         e.key("N", false, true);
        }},
   };
   return all;

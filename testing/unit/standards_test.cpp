@@ -100,6 +100,25 @@ TEST(Standards, AnEditAtAStandardsKeyEditsThatStandard) {
   }
 }
 
+TEST(Standards, ADragThatAddsAStandardSaysSoToItsEnd) {
+  // The drag's first motion adds the standard and the later ones edit it; the note is about
+  // the whole drag. A later drag at the same key edits the standard.
+  Opened o = open("drag_adds");
+  human::Editor& e = o.doc->editor();
+  const int j = joint(*o.doc, "right_shank");
+  const int thigh = e.body().find("right_thigh"), shank = e.body().find("right_shank");
+  e.setPose(shank, Vector3d(60 * kDeg, 0, 0));
+  e.begin("drag point");
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(e.movePoint(thigh, 3, 0, Vector3d(0.002, 0, 0)));
+  ASSERT_TRUE(e.end());
+  EXPECT_EQ(e.standardsNote(), "right knee rx 60: new standard added (6 standards)");
+  EXPECT_EQ(e.jointShapes()[j].standards.size(), 6u);
+  e.begin("drag point");
+  ASSERT_TRUE(e.movePoint(thigh, 3, 0, Vector3d(0.002, 0, 0)));
+  ASSERT_TRUE(e.end());
+  EXPECT_EQ(e.standardsNote(), "right knee rx 60: standard 6 of 6 edited");
+}
+
 TEST(Standards, EveryStandardTakesTheEditWhenAsked) {
   Opened o = open("every");
   human::Editor& e = o.doc->editor();
