@@ -17,6 +17,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 add_library(human_widgets
   src/hud.cpp
+  src/standards_strip.cpp
   src/key_bindings.cpp
   src/modeller.cpp
   src/modeller_actions.cpp

@@ -411,6 +411,14 @@ const std::vector<Scenario>& scenarios() {
          pickShank(m, e, 60);
          e.key("n");
        }},
+      {"standards_strip", "the right shank picked; a click on the strip's rx 120 poses the knee",
+       [](hw::Modeller& m, EventScript& e) {
+         pickShank(m, e);
+         int box[4];
+         m.standardsStrip().cellBox(3, box);
+         e.glide((box[0] + box[2]) / 2, (box[1] + box[3]) / 2, 6);
+         e.click(Button::Left);
+       }},
       {"standards_interpolator", "shift+n: the knee's next interpolator",
        [](hw::Modeller& m, EventScript& e) {
          pickShank(m, e);

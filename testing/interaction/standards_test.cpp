@@ -8,6 +8,7 @@
 
 #include "human/shapes.h"
 #include "scenarios.h"
+#include "standards_strip.h"
 
 namespace {
 
@@ -203,6 +204,82 @@ TEST_F(Standards, ShiftNChoosesTheNextInterpolator) {
   EXPECT_EQ(knee().method, human::Interpolator::Multilinear) << "round to the first again";
   m().editor().undo();
   EXPECT_EQ(knee().method, human::Interpolator::RadialBasis);
+}
+
+// --- the standards strip (thesis figure 6-5) ------------------------------------------------
+
+TEST_F(Standards, TheStripShowsTheKneesStandardsAndAClickPosesTheKneeAtOne) {
+  EXPECT_FALSE(m().standardsStrip().visible()) << "nothing picked: no strip";
+  play("standards_strip");
+  const hw::StandardsStrip& strip = m().standardsStrip();
+  ASSERT_TRUE(strip.visible());
+  EXPECT_EQ(strip.title(), "right knee");
+  ASSERT_EQ(strip.size(), 5);
+  const char* captions[] = {"rx 0", "rx 40", "rx 80", "rx 120", "rx 160"};
+  for (int c = 0; c < 5; ++c) {
+    EXPECT_EQ(strip.caption(c), captions[c]);
+    EXPECT_EQ(strip.standardOf(c), c) << "the file's standards are in key order";
+  }
+  EXPECT_NEAR(kneeDegrees(), 120, 1e-9);
+  EXPECT_EQ(m().message(), "right knee: standard 4 of 5, rx 120");
+  expectKneeState(before_[3].state, "the knee's rings are the standard's");
+  EXPECT_EQ(strip.current(), 3) << "the standard at the posture is framed";
+  EXPECT_EQ(m().editor().undoSteps(), 1);
+  EXPECT_FALSE(m().menu().isOpen()) << "a click on the strip opens no menu";
+  EXPECT_TRUE(ht::matchesBaseline(*w_, "standards_strip"));
+
+  // Posing and bending the knee frames another standard (or none) without drawing again.
+  const int builds = strip.builds();
+  ht::EventScript e(w_->parts().interactor);
+  e.key("bracketleft");
+  EXPECT_EQ(strip.current(), 2);
+  e.key("j");
+  e.glide(e.x(), e.y() + 10, 10);  // rx 85
+  e.key("Return");
+  EXPECT_EQ(strip.current(), -1) << "between standards nothing is framed";
+  EXPECT_EQ(strip.builds(), builds) << "no drawing on posture changes";
+  // A new standard is drawn in its place among the keys, framed.
+  e.key("a");
+  EXPECT_EQ(strip.builds(), builds + 1);
+  ASSERT_EQ(strip.size(), 6);
+  EXPECT_EQ(strip.caption(3), "rx 85");
+  EXPECT_EQ(strip.standardOf(3), 5);
+  EXPECT_EQ(strip.current(), 5);
+  e.key("n");
+  EXPECT_EQ(strip.title(), "right knee: SHAPE off");
+  // The slots of SHAPE I/O take the strip's place; unpicking hides it.
+  e.key("k");
+  EXPECT_EQ(m().mode(), Mode::ShapeIO);
+  EXPECT_FALSE(strip.visible());
+  e.key("Escape");
+  EXPECT_EQ(m().mode(), Mode::Pick);
+  EXPECT_TRUE(strip.visible());
+  e.key("Escape");
+  EXPECT_TRUE(m().selection().empty());
+  EXPECT_FALSE(strip.visible());
+  EXPECT_EQ(strip.standardAt(e.x(), e.y()), -1);
+}
+
+TEST_F(Standards, TheStripShowsTheElbowsStandardsForTheUpperArm) {
+  ht::Places at(m());
+  ht::EventScript e(w_->parts().interactor);
+  const Eigen::Vector2i p = at.findSegment(View::Front, "right_upper_arm");
+  e.move(p.x(), p.y());
+  e.click(Button::Left);
+  const hw::StandardsStrip& strip = m().standardsStrip();
+  ASSERT_TRUE(strip.visible());
+  EXPECT_EQ(strip.title(), "right elbow");
+  ASSERT_EQ(strip.size(), 5);
+  EXPECT_EQ(strip.caption(0), "rx -150") << "in key order";
+  EXPECT_EQ(strip.caption(4), "rx 0");
+  EXPECT_EQ(strip.current(), strip.standardOf(4));
+  int box[4];
+  strip.cellBox(1, box);
+  EXPECT_GT(box[0], ht::kWidth / 2) << "beside the model, at the window's right";
+  e.move((box[0] + box[2]) / 2, (box[1] + box[3]) / 2);
+  e.click(Button::Left);
+  EXPECT_NEAR(body().segment(body().find("right_forearm")).pose.x() / kDeg, -120, 1e-9);
+  EXPECT_EQ(strip.current(), strip.standardOf(1));
 }
 
 TEST_F(Standards, CommandsWithoutAShapedSegmentSayWhatTheyNeed) {

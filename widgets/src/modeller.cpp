@@ -66,7 +66,8 @@ Modeller::Modeller(vtkRenderWindow* window, human::Document document, ModellerOp
   scene_->setDragSurfaceViews(options_.dragSurfaceViews);
   scene_->setJoined(options_.joined);
   picker_ = std::make_unique<ScenePicker>(*layout_, *scene_);
-  // In drawing order: the glyph last, over the menu and the slots.
+  // In drawing order: the standards strip first, the glyph last, over the menu and the slots.
+  strip_ = std::make_unique<StandardsStrip>(hud_);
   help_ = std::make_unique<HelpPanel>(hud_);
   slots_ = std::make_unique<SlotBar>(hud_);
   menu_ = std::make_unique<PopupMenu>(hud_);
@@ -125,6 +126,11 @@ void Modeller::press(Button button, int x, int y, bool shift, bool ctrl) {
       return;
     }
     if (mode_ != Mode::Pick || menu_->isOpen()) return;
+    if (const int k = strip_->standardAt(x, y); k >= 0) {
+      poseAtStandard(k);
+      render();
+      return;
+    }
     leftHeld_ = true;
     openMenu(x, y);
     render();
@@ -442,6 +448,7 @@ void Modeller::updateStatus() {
   layout_->setInfoText(info_);
   buttons_ = buttonStripText(mode_, menu_->isOpen(), fromKey_);
   layout_->setHelpText(buttons_);
+  updateStandardsStrip();
 }
 
 void Modeller::updateCursor() {

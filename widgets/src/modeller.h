@@ -24,6 +24,7 @@
 #include "navigation.h"
 #include "popup_menu.h"
 #include "scene_picker.h"
+#include "standards_strip.h"
 #include "view_layout.h"
 
 namespace human::widgets {
@@ -123,6 +124,11 @@ class Modeller {
   /// upper arm or forearm in the default figure; modeller_standards.cpp).
   enum class StandardsAction { Add, Delete, Previous, Next, ShapeOnOff, Interpolator, EditWhere };
   void standards(StandardsAction action);
+  /// Poses the picked joint at its standard k (a click on its small view in the standards
+  /// strip); one undo step.
+  void poseAtStandard(int k);
+  /// The picked joint's standards as small views (thesis figure 6-5).
+  const StandardsStrip& standardsStrip() const { return *strip_; }
   void say(std::string message) { message_ = std::move(message); }
 
  private:
@@ -148,6 +154,8 @@ class Modeller {
   bool ringPicked(const char* action);
   // After an edit, what it did to the standard shapes goes to the message line.
   void noteStandards();
+  // Shows the picked joint's standards strip, or hides it (no such joint, the slots, HELP).
+  void updateStandardsStrip();
   uint64_t standardsSeen_ = 0;
   // Shows the hourglass while `work` runs.
   template <class F>
@@ -173,6 +181,7 @@ class Modeller {
   std::unique_ptr<ScenePicker> picker_;
   std::unique_ptr<PopupMenu> menu_;
   std::unique_ptr<CursorGlyph> glyph_;
+  std::unique_ptr<StandardsStrip> strip_;
   std::unique_ptr<HelpPanel> help_;
   std::unique_ptr<SlotBar> slots_;
 

@@ -12,6 +12,33 @@ void Modeller::noteStandards() {
   if (!editor().standardsNote().empty()) message_ = editor().standardsNote();
 }
 
+void Modeller::updateStandardsStrip() {
+  const int j = doc_.standardsJoint(selection_.segment);
+  if (j < 0 || modeInfo(mode_).cursor == ModeCursor::Slot || help_->visible()) {
+    strip_->hide();
+    return;
+  }
+  const human::JointShapes& js = editor().jointShapes()[j];
+  const int* size = window_->GetSize();
+  strip_->show(editor().body(), js, j, editor().standardsRevision(),
+               js.standardAt(js.orientationOf(editor().body())), size[0], size[1]);
+}
+
+void Modeller::poseAtStandard(int k) {
+  const int j = doc_.standardsJoint(selection_.segment);
+  if (j < 0) return;
+  bool ok = false;
+  busy([&] { ok = editor().poseAtStandard(j, k); });
+  if (ok) {
+    standardsSeen_ = editor().standardsRevision();
+    message_ = editor().standardsNote();
+  } else {
+    message_ = "refused: " + editor().message();
+  }
+  afterEdit();
+  updateStatus();
+}
+
 void Modeller::standards(StandardsAction action) {
   using A = StandardsAction;
   human::Editor& e = editor();
