@@ -282,6 +282,38 @@ TEST_F(Standards, TheStripShowsTheElbowsStandardsForTheUpperArm) {
   EXPECT_EQ(strip.current(), strip.standardOf(1));
 }
 
+TEST_F(Standards, TheMenuOfAShapedSegmentSendsItsEditsIntoEveryStandardOrThisOne) {
+  ht::Places at(m());
+  ht::EventScript e(w_->parts().interactor);
+  auto choose = [&](const Eigen::Vector2i& p, int item, const std::string& label) {
+    e.move(p.x(), p.y());
+    e.press(Button::Left);
+    ASSERT_TRUE(m().menu().isOpen());
+    ASSERT_GT(m().menu().size(), item);
+    EXPECT_EQ(m().menu().item(item).label, label);
+    const Eigen::Vector2i q = at.menuItem(item);
+    e.glide(q.x(), q.y(), 4);
+    e.release(Button::Left);
+    EXPECT_FALSE(m().menu().isOpen());
+  };
+  choose(at.findSegment(View::Side, "right_shank"), 2, "edit every standard");
+  EXPECT_EQ(m().editor().standardsEdit(), Edit::Every);
+  EXPECT_EQ(m().message(), "edits of shaped segments go into every standard of the joint");
+  const int j = at.frontPoint(View::Front, "right_thigh", 3);
+  choose(at.findPoint(View::Front, "right_thigh", 3, j), 6, "edit this standard");
+  EXPECT_EQ(m().editor().standardsEdit(), Edit::Here);
+  EXPECT_EQ(m().mode(), Mode::Pick) << "an action, not a mode";
+  EXPECT_EQ(m().editor().undoSteps(), 0);
+  // A segment without standards has no such item.
+  e.key("Escape");  // unpicked: the whole figure is drawn again
+  const Eigen::Vector2i head = at.findSegment(View::Front, "head");
+  e.move(head.x(), head.y());
+  e.press(Button::Left);
+  ASSERT_TRUE(m().menu().isOpen());
+  EXPECT_EQ(m().menu().size(), 2);
+  e.release(Button::Left);
+}
+
 TEST_F(Standards, CommandsWithoutAShapedSegmentSayWhatTheyNeed) {
   ht::EventScript e(w_->parts().interactor);
   e.key("a");

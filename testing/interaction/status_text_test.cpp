@@ -27,9 +27,10 @@ hw::Selection pick(K kind, const std::string& segment, int ring = -1, int point 
   return s;
 }
 
-std::vector<std::string> labels(hw::Place place, bool picked) {
+std::vector<std::string> labels(hw::Place place, bool picked,
+                                hw::MenuStandards standards = hw::MenuStandards::None) {
   std::vector<std::string> out;
-  for (const auto& item : hw::menuItems(place, picked)) out.push_back(item.label);
+  for (const auto& item : hw::menuItems(place, picked, standards)) out.push_back(item.label);
   return out;
 }
 
@@ -142,4 +143,18 @@ TEST(ModeTable, TheMenusOfTable3_1ComeFromThePlacesInTheirOrder) {
   EXPECT_EQ(labels(P::View, true), (V{"change view", "move object", "unpick"}));
   EXPECT_EQ(labels(P::Border, false), (V{"posture I/O", "shape I/O", "help"}));
   EXPECT_EQ(hw::placeOf(pick(K::Ring, "right_thigh", 0)), P::Ring);
+}
+
+TEST(ModeTable, AShapedSegmentsMenusSendItsEditsIntoEveryStandardOrThisOne) {
+  using P = hw::Place;
+  using V = std::vector<std::string>;
+  using S = hw::MenuStandards;
+  EXPECT_EQ(labels(P::Segment, true, S::Here),
+            (V{"move joint", "edit shape", "edit every standard"}));
+  EXPECT_EQ(labels(P::Segment, true, S::Every),
+            (V{"move joint", "edit shape", "edit this standard"}));
+  EXPECT_EQ(labels(P::Point, true, S::Here).back(), "edit every standard");
+  EXPECT_EQ(labels(P::Ring, true, S::Every).back(), "edit this standard");
+  EXPECT_EQ(labels(P::Ring, true, S::Every).size(), 6u);
+  EXPECT_EQ(labels(P::View, true, S::Here), (V{"change view", "move object", "unpick"}));
 }

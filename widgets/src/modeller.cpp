@@ -261,7 +261,14 @@ void Modeller::openMenu(int x, int y) {
     if (!hit.empty()) {
       select(hit, *v);
       title = describe(editor().body(), hit);
-      items = menuItems(placeOf(hit), false);
+      MenuStandards standards = MenuStandards::None;
+      const int j = doc_.standardsJoint(hit.segment);
+      if (j >= 0 && editor().jointShapes()[j].enabled) {
+        standards = editor().standardsEdit() == human::Editor::StandardsEdit::Every
+                        ? MenuStandards::Every
+                        : MenuStandards::Here;
+      }
+      items = menuItems(placeOf(hit), false, standards);
     } else {
       title = std::string(viewLabel(*v));
       items = menuItems(Place::View, !selection_.empty());

@@ -13,7 +13,14 @@ struct MenuAction {
   std::vector<MenuSlot> places;
   bool needsPick;  // shown only while something is picked
   bool (*run)(Modeller&);
+  // Shown only on a segment that standards shape, where edits go this way (None: always).
+  MenuStandards when = MenuStandards::None;
 };
+
+bool editWhere(Modeller& m) {
+  m.standards(Modeller::StandardsAction::EditWhere);
+  return true;
+}
 
 const std::vector<MenuAction>& actions() {
   using P = Place;
@@ -31,6 +38,17 @@ const std::vector<MenuAction>& actions() {
        false,
        [](Modeller& m) { return m.hideCurve(); }},
       {"hide curve", {{P::VerticalCurve, 2}}, false, [](Modeller& m) { return m.hideCurve(); }},
+      // Thesis 6.2: edits of a shaped segment go into this posture's standard or every one (x).
+      {"edit every standard",
+       {{P::Segment, 2}, {P::Point, 6}, {P::Ring, 5}},
+       false,
+       editWhere,
+       MenuStandards::Here},
+      {"edit this standard",
+       {{P::Segment, 2}, {P::Point, 6}, {P::Ring, 5}},
+       false,
+       editWhere,
+       MenuStandards::Every},
       {"unpick",
        {{P::View, 2}},
        true,
@@ -60,7 +78,7 @@ Place placeOf(const Selection& hit) {
   return Place::View;
 }
 
-std::vector<PopupMenu::Item> menuItems(Place place, bool picked) {
+std::vector<PopupMenu::Item> menuItems(Place place, bool picked, MenuStandards standards) {
   std::vector<std::pair<int, PopupMenu::Item>> ordered;
   for (const ModeInfo& m : modeTable()) {
     for (const MenuSlot& s : m.places) {
@@ -72,6 +90,7 @@ std::vector<PopupMenu::Item> menuItems(Place place, bool picked) {
   const std::vector<MenuAction>& all = actions();
   for (size_t i = 0; i < all.size(); ++i) {
     if (all[i].needsPick && !picked) continue;
+    if (all[i].when != MenuStandards::None && all[i].when != standards) continue;
     for (const MenuSlot& s : all[i].places) {
       if (s.place == place) ordered.push_back({s.order, {all[i].label, static_cast<int>(i) + 1}});
     }

@@ -14,9 +14,13 @@ constexpr int kModeItemBase = 100;
 
 /// The menu that a pick of this kind opens.
 Place placeOf(const Selection& hit);
+/// Whether the pick is of a segment that standard shapes shape, and where its edits go now
+/// (Editor::StandardsEdit): its menus offer to send them the other way.
+enum class MenuStandards { None, Here, Every };
 /// The items of the menu at `place`, in order; `picked`: something is picked (so a view's
 /// menu can unpick it).
-std::vector<PopupMenu::Item> menuItems(Place place, bool picked);
+std::vector<PopupMenu::Item> menuItems(Place place, bool picked,
+                                       MenuStandards standards = MenuStandards::None);
 /// Does the action item `id`; false when it did not apply.
 bool runMenuAction(Modeller& m, int id);
 
