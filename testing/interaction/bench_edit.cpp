@@ -1,13 +1,15 @@
 // human_edit_bench: frame times of the modeller at 1280x800 while a MOVE JOINT drag is
 // replayed (with SHAPE at the joints, as human edit does), and a MOVE OBJECT drag, beside the
 // frame time of the same window with an empty scene (the renderer's floor, measured in the same
-// run, one empty frame between every two drag frames), and the latency of picking in each view.
+// run, one empty frame between every two drag frames), the standards strip's cost a frame and
+// when its small views are drawn again, and the latency of picking in each view.
 //   human_edit_bench [--frames N] [--size WxH] [--samples S] [--segment NAME|object]
 //                    [--rewrite] [--parts] [--joined] [--model-only]
 // --rewrite writes every change into the actors' data, a rigid motion of the whole figure too
 // (by default that one is drawn by moving the actors with a matrix). --parts prints, for the
 // views as the drag leaves them, the frame against the floor with each kind of actor hidden.
 #include <vtkActor.h>
+#include <vtkNew.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -26,6 +28,7 @@
 
 #include "human/editor.h"
 #include "scenarios.h"
+#include "standards_strip.h"
 
 namespace {
 
@@ -311,6 +314,36 @@ int main(int argc, char** argv) {
         "update %.2f ms a frame)\n",
         "", ratio, floor.size(), 1e3 * surface);
     m.execute("mode.cancel", 0, 0);  // unpick: every segment drawn again
+  }
+
+  // The standards strip of the right knee: what each frame costs it (the posture looked up,
+  // nothing drawn) and what drawing its small views again costs (when the standards change).
+  {
+    const human::Body& body = m.editor().body();
+    const int j = m.document().standardsJoint(body.find("right_shank"));
+    const human::JointShapes& js = m.editor().jointShapes()[j];
+    vtkNew<vtkRenderer> scratch;
+    hw::StandardsStrip strip(scratch);
+    std::vector<double> check, build;
+    for (int k = 0; k < frames; ++k) {
+      const int current = js.standardAt(js.orientationOf(body));
+      auto t0 = Clock::now();
+      strip.show(body, js, j, 1 + k, current, width, height);  // a new revision: drawn
+      build.push_back(seconds(t0));
+      t0 = Clock::now();
+      strip.show(body, js, j, 1 + k, js.standardAt(js.orientationOf(body)), width, height);
+      check.push_back(seconds(t0));
+    }
+    if (strip.builds() != frames) {
+      std::fprintf(stderr, "human_edit_bench: the strip was drawn %d times, not %d\n",
+                   strip.builds(), frames);
+      std::exit(1);
+    }
+    const Stats c = stats(check), b = stats(build);
+    std::printf("%-44s %6.3f ms %6.3f ms %6.3f ms\n", "standards strip, a frame (no drawing)",
+                1e3 * c.median, 1e3 * c.p90, 1e3 * c.max);
+    std::printf("%-44s %6.3f ms %6.3f ms %6.3f ms\n", "standards strip, drawn again",
+                1e3 * b.median, 1e3 * b.p90, 1e3 * b.max);
   }
 
   // Picking latency: at segments, control points and empty places in each view.
