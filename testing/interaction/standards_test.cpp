@@ -282,6 +282,26 @@ TEST_F(Standards, TheStripShowsTheElbowsStandardsForTheUpperArm) {
   EXPECT_EQ(strip.current(), strip.standardOf(1));
 }
 
+TEST_F(Standards, TheStripShowsTheLeftKneeForTheLeftThigh) {
+  // The left knee reads the right knee's file as its mirror image.
+  ht::Places at(m());
+  ht::EventScript e(w_->parts().interactor);
+  const Eigen::Vector2i p = at.findSegment(View::Front, "left_thigh");
+  e.move(p.x(), p.y());
+  e.click(Button::Left);
+  const hw::StandardsStrip& strip = m().standardsStrip();
+  ASSERT_TRUE(strip.visible());
+  EXPECT_EQ(strip.title(), "left knee");
+  ASSERT_EQ(strip.size(), 5);
+  EXPECT_EQ(strip.caption(2), "rx 80");
+  int box[4];
+  strip.cellBox(2, box);
+  e.move((box[0] + box[2]) / 2, (box[1] + box[3]) / 2);
+  e.click(Button::Left);
+  EXPECT_NEAR(body().segment(body().find("left_shank")).pose.x() / kDeg, 80, 1e-9);
+  EXPECT_NEAR(kneeDegrees(), 0, 1e-9) << "the right knee stays";
+}
+
 TEST_F(Standards, TheMenuOfAShapedSegmentSendsItsEditsIntoEveryStandardOrThisOne) {
   ht::Places at(m());
   ht::EventScript e(w_->parts().interactor);

@@ -176,7 +176,9 @@ void StandardsStrip::build(const human::Body& body, const human::JointShapes& js
   const int strip = std::clamp(static_cast<int>(0.045 * windowHeight + 0.5), 22, 44);
   const int top = windowHeight - strip - 2 * kEdge - 14;  // under the title
   const int bottom = strip + kEdge;
-  const int height = std::min(kMaxHeight, (top - bottom) / std::max(n, 1) - kEdge);
+  // In a small window (or with many standards) the views get small, but keep room to draw.
+  const int height =
+      std::max(kCaption + 16, std::min(kMaxHeight, (top - bottom) / std::max(n, 1) - kEdge));
   const int left = windowWidth - kEdge - kWidth;
   cells_.clear();
   std::vector<std::vector<Line>> drawings;
