@@ -111,6 +111,10 @@ int runEdit(const EditArgs& args) {
   options.menuDwellSeconds = args.dwell;
   options.samples = args.samples;
   options.joined = args.joined;
+  options.referenceFront = args.referenceFront;
+  options.referenceSide = args.referenceSide;
+  options.referenceHeight = args.referenceHeight;
+  options.referenceOpacity = args.referenceOpacity;
 
   hw::EditOptions edit;
   edit.width = args.size.width;

@@ -93,6 +93,9 @@ struct EditArgs {
   int samples = 9;
   bool joined = false;  ///< --smoothing joined: the one closed surface
   double dwell = 0.4;   ///< seconds the button is held on a menu item to choose it
+  std::string referenceFront, referenceSide;  ///< photographs behind FRONT and SIDE
+  double referenceHeight = 0;                 ///< metres the photographs' height stands for
+  double referenceOpacity = 0.5;
   std::string play, record, screenshot;
   bool exitAfterPlay = false;
   bool helpKeys = false;

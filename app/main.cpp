@@ -252,6 +252,18 @@ Command addEdit(CLI::App& app, const bool& verbose) {
   editCmd->add_option("--dwell", edit.dwell, "Seconds to hold the button on a menu item")
       ->check(CLI::Range(0.05, 5.0))
       ->capture_default_str();
+  editCmd->add_option("--reference-front", edit.referenceFront,
+                      "A photograph (PNG, JPEG) of the subject from the front, behind FRONT");
+  editCmd->add_option("--reference-side", edit.referenceSide,
+                      "A photograph of the subject from its right side, behind SIDE");
+  editCmd
+      ->add_option("--reference-height", edit.referenceHeight,
+                   "Metres the photographs' height stands for (default: the figure's height)")
+      ->check(CLI::Range(0.0, 5.0));
+  editCmd
+      ->add_option("--reference-opacity", edit.referenceOpacity,
+                   "Opacity of the photographs, 0 to 1 (ctrl+r steps through 25/50/75 %)")
+      ->check(CLI::Range(0.0, 1.0));
   editCmd->add_option("--play", edit.play, "Replay a recorded event log once the window is open");
   editCmd->add_option("--record", edit.record, "Record the session's events into a log");
   editCmd->add_option("--screenshot", edit.screenshot, "Write the window as a PNG at the end");

@@ -22,6 +22,7 @@ add_library(human_widgets
   src/modeller.cpp
   src/modeller_actions.cpp
   src/modeller_standards.cpp
+  src/reference_images.cpp
   src/modeller_menu.cpp
   src/modeller_scene.cpp
   src/modeller_scene_grid.cpp

@@ -77,6 +77,15 @@ Modeller::Modeller(vtkRenderWindow* window, human::Document document, ModellerOp
   scene_->update(editor().body());
   sceneRevision_ = editor().revision();
   standardsSeen_ = editor().standardsRevision();
+  if (!options_.referenceFront.empty() || !options_.referenceSide.empty()) {
+    // The photographs stay where the figure first stood: they are the world's, not its.
+    reference_ =
+        std::make_unique<ReferenceImages>(*layout_, options_.referenceFront, options_.referenceSide,
+                                          options_.referenceHeight, options_.referenceOpacity);
+    double b[6];
+    scene_->bounds(b);
+    reference_->place(b);
+  }
   fitViews();
   updateStatus();
 }

@@ -23,6 +23,7 @@
 #include "modeller_scene.h"
 #include "navigation.h"
 #include "popup_menu.h"
+#include "reference_images.h"
 #include "scene_picker.h"
 #include "standards_strip.h"
 #include "view_layout.h"
@@ -124,6 +125,10 @@ class Modeller {
   /// upper arm or forearm in the default figure; modeller_standards.cpp).
   enum class StandardsAction { Add, Delete, Previous, Next, ShapeOnOff, Interpolator, EditWhere };
   void standards(StandardsAction action);
+  /// The reference photographs' next opacity (25, 50, 75 %, hidden); says so.
+  void stepReferenceOpacity();
+  /// The reference photographs behind FRONT and SIDE, or null when none were given.
+  ReferenceImages* referenceImages() { return reference_.get(); }
   /// Poses the picked joint at its standard k (a click on its small view in the standards
   /// strip); one undo step.
   void poseAtStandard(int k);
@@ -157,6 +162,7 @@ class Modeller {
   // Shows the picked joint's standards strip, or hides it (no such joint, the slots, HELP).
   void updateStandardsStrip();
   uint64_t standardsSeen_ = 0;
+  std::unique_ptr<ReferenceImages> reference_;
   // Shows the hourglass while `work` runs.
   template <class F>
   void busy(F&& work) {

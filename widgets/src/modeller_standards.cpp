@@ -135,4 +135,16 @@ void Modeller::standards(StandardsAction action) {
   afterEdit();
 }
 
+void Modeller::stepReferenceOpacity() {
+  if (!reference_) {
+    message_ = "no reference photographs (human edit --reference-front IMG --reference-side IMG)";
+    return;
+  }
+  const double a = reference_->nextOpacity();
+  message_ = a > 0 ? "reference photographs at " + std::to_string(static_cast<int>(a * 100 + 0.5)) +
+                         " % opacity"
+                   : "reference photographs hidden";
+  render();
+}
+
 }  // namespace human::widgets

@@ -24,6 +24,11 @@ struct ModellerOptions {
   bool joined = false;            ///< draw the one closed surface (docs/junctions.md)
   /// While dragging, the views that keep the shaded surface; the others show the grid.
   std::vector<View> dragSurfaceViews{View::Global};
+  /// Photographs drawn behind FRONT and SIDE (thesis 7.3; "" for none), PNG or JPEG; their
+  /// height stands for `referenceHeight` metres (0: the figure's height) from the figure's floor.
+  std::string referenceFront, referenceSide;
+  double referenceHeight = 0;
+  double referenceOpacity = 0.5;  ///< 0 hides them, 1 is opaque; ctrl+r steps through 4
 };
 
 class ModellerWindow {
