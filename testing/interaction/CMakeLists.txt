@@ -61,3 +61,12 @@ set_tests_properties(edit_without_display_says_so_and_exits_2 edit_exit_without_
   PROPERTIES TIMEOUT 60 LABELS "interaction;cli")
 set_tests_properties(edit_replays_a_log_without_a_display_and_saves
   PROPERTIES TIMEOUT 120 LABELS "interaction;render")
+# A reference photograph that is not an image stops the replay before it starts, naming it.
+add_test(NAME edit_reference_photograph_not_an_image_exits_2
+  COMMAND bash ${expect} 2 "default.json:1:1: not an image this program reads" --
+    env -u DISPLAY $<TARGET_FILE:human> edit ${HUMAN_DATA_DIR}/default.json
+    --reference-front ${HUMAN_DATA_DIR}/default.json
+    --play ${CMAKE_CURRENT_SOURCE_DIR}/logs/move_joint.log --exit
+    --screenshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+set_tests_properties(edit_reference_photograph_not_an_image_exits_2
+  PROPERTIES TIMEOUT 60 LABELS "interaction;render")

@@ -86,10 +86,12 @@ Eigen::Vector3d worldPoint(const human::Body& b, int s, int r, int j) {
 TEST_F(Replay, LeftPressOnASegmentOpensItsMenuAndShowsOnlyItsFamily) {
   play("pick_menu_segment");
   ASSERT_TRUE(m().menu().isOpen());
-  ASSERT_EQ(m().menu().size(), 3);
+  ASSERT_EQ(m().menu().size(), 8);
   EXPECT_EQ(m().menu().item(0).label, "move joint");
   EXPECT_EQ(m().menu().item(1).label, "edit shape");
   EXPECT_EQ(m().menu().item(2).label, "edit every standard") << "the elbow's standards";
+  EXPECT_EQ(m().menu().item(3).label, "add standard");
+  EXPECT_EQ(m().menu().item(7).label, "delete standard");
   EXPECT_EQ(m().menu().highlighted(), 0) << "the first item is under the cursor";
   EXPECT_EQ(m().selection().kind, K::Segment);
   EXPECT_EQ(m().selection().segment, seg("right_upper_arm"));

@@ -149,10 +149,16 @@ TEST(ModeTable, AShapedSegmentsMenusSendItsEditsIntoEveryStandardOrThisOne) {
   using P = hw::Place;
   using V = std::vector<std::string>;
   using S = hw::MenuStandards;
-  EXPECT_EQ(labels(P::Segment, true, S::Here),
-            (V{"move joint", "edit shape", "edit every standard"}));
-  EXPECT_EQ(labels(P::Segment, true, S::Every),
-            (V{"move joint", "edit shape", "edit this standard"}));
+  const V standards = {"add standard", "next standard", "previous standard", "SHAPE off/on",
+                       "delete standard"};
+  V here = {"move joint", "edit shape", "edit every standard"};
+  V every = {"move joint", "edit shape", "edit this standard"};
+  here.insert(here.end(), standards.begin(), standards.end());
+  every.insert(every.end(), standards.begin(), standards.end());
+  EXPECT_EQ(labels(P::Segment, true, S::Here), here);
+  EXPECT_EQ(labels(P::Segment, true, S::Every), every);
+  EXPECT_EQ(labels(P::Segment, true, S::None), (V{"move joint", "edit shape"}))
+      << "no standards commands where no standards shape the segment";
   EXPECT_EQ(labels(P::Point, true, S::Here).back(), "edit every standard");
   EXPECT_EQ(labels(P::Ring, true, S::Every).back(), "edit this standard");
   EXPECT_EQ(labels(P::Ring, true, S::Every).size(), 6u);

@@ -17,10 +17,12 @@ struct MenuAction {
   MenuStandards when = MenuStandards::None;
 };
 
-bool editWhere(Modeller& m) {
-  m.standards(Modeller::StandardsAction::EditWhere);
+template <Modeller::StandardsAction A>
+bool standardsAction(Modeller& m) {
+  m.standards(A);
   return true;
 }
+constexpr auto editWhere = standardsAction<Modeller::StandardsAction::EditWhere>;
 
 const std::vector<MenuAction>& actions() {
   using P = Place;
@@ -49,6 +51,32 @@ const std::vector<MenuAction>& actions() {
        false,
        editWhere,
        MenuStandards::Every},
+      // The standards commands (keys a, ], [, n, shift+a) on a shaped segment's menu.
+      {"add standard",
+       {{P::Segment, 3}},
+       false,
+       standardsAction<Modeller::StandardsAction::Add>,
+       MenuStandards::Any},
+      {"next standard",
+       {{P::Segment, 4}},
+       false,
+       standardsAction<Modeller::StandardsAction::Next>,
+       MenuStandards::Any},
+      {"previous standard",
+       {{P::Segment, 5}},
+       false,
+       standardsAction<Modeller::StandardsAction::Previous>,
+       MenuStandards::Any},
+      {"SHAPE off/on",
+       {{P::Segment, 6}},
+       false,
+       standardsAction<Modeller::StandardsAction::ShapeOnOff>,
+       MenuStandards::Any},
+      {"delete standard",
+       {{P::Segment, 7}},
+       false,
+       standardsAction<Modeller::StandardsAction::Delete>,
+       MenuStandards::Any},
       {"unpick",
        {{P::View, 2}},
        true,
@@ -90,7 +118,11 @@ std::vector<PopupMenu::Item> menuItems(Place place, bool picked, MenuStandards s
   const std::vector<MenuAction>& all = actions();
   for (size_t i = 0; i < all.size(); ++i) {
     if (all[i].needsPick && !picked) continue;
-    if (all[i].when != MenuStandards::None && all[i].when != standards) continue;
+    const MenuStandards when = all[i].when;
+    if (when == MenuStandards::Any ? standards == MenuStandards::None
+                                   : when != MenuStandards::None && when != standards) {
+      continue;
+    }
     for (const MenuSlot& s : all[i].places) {
       if (s.place == place) ordered.push_back({s.order, {all[i].label, static_cast<int>(i) + 1}});
     }

@@ -16,7 +16,7 @@ constexpr int kModeItemBase = 100;
 Place placeOf(const Selection& hit);
 /// Whether the pick is of a segment that standard shapes shape, and where its edits go now
 /// (Editor::StandardsEdit): its menus offer to send them the other way.
-enum class MenuStandards { None, Here, Every };
+enum class MenuStandards { None, Here, Every, Any /* an action's: either of the two */ };
 /// The items of the menu at `place`, in order; `picked`: something is picked (so a view's
 /// menu can unpick it).
 std::vector<PopupMenu::Item> menuItems(Place place, bool picked,
