@@ -6,6 +6,8 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include <fstream>
 #include <memory>
@@ -88,6 +90,19 @@ TEST(ReferencePhotographs, StandBehindTheFigureAtTheSubjectsHeight) {
   ASSERT_TRUE(m.execute("view.reference", 10, 10));
   EXPECT_EQ(m.message(), "reference photographs at 25 % opacity");
   EXPECT_TRUE(m.referenceImages()->actor(hw::View::Side)->GetVisibility());
+  // The view's menu has the same step: press on empty space in FRONT, hold on "photographs".
+  ht::EventScript e(w->parts().interactor);
+  const double* vp = m.layout().renderer(hw::View::Front)->GetViewport();
+  const int* size = w->parts().window->GetSize();
+  e.move(static_cast<int>((vp[0] + 0.1 * (vp[2] - vp[0])) * size[0]),
+         static_cast<int>((vp[1] + 0.5 * (vp[3] - vp[1])) * size[1]));
+  e.press(hw::Button::Left);
+  ASSERT_TRUE(m.menu().isOpen());
+  int item = -1;
+  for (int k = 0; k < m.menu().size(); ++k) {
+    if (m.menu().item(k).label == "photographs") item = k;
+  }
+  ASSERT_GE(item, 0) << "the view's menu offers the photographs";
 }
 
 TEST(ReferencePhotographs, AFileThatIsNotAnImageIsNamed) {

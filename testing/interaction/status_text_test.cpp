@@ -159,6 +159,10 @@ TEST(ModeTable, AShapedSegmentsMenusSendItsEditsIntoEveryStandardOrThisOne) {
   EXPECT_EQ(labels(P::Segment, true, S::Every), every);
   EXPECT_EQ(labels(P::Segment, true, S::None), (V{"move joint", "edit shape"}))
       << "no standards commands where no standards shape the segment";
+  V off = {"move joint", "edit shape"};
+  off.insert(off.end(), standards.begin(), standards.end());
+  EXPECT_EQ(labels(P::Segment, true, S::Any), off) << "SHAPE off: the commands, to turn it on";
+  EXPECT_EQ(hw::menuItems(P::View, true, S::None, true).size(), 4u) << "and photographs";
   EXPECT_EQ(labels(P::Point, true, S::Here).back(), "edit every standard");
   EXPECT_EQ(labels(P::Ring, true, S::Every).back(), "edit this standard");
   EXPECT_EQ(labels(P::Ring, true, S::Every).size(), 6u);

@@ -276,11 +276,14 @@ void Modeller::openMenu(int x, int y) {
         standards = editor().standardsEdit() == human::Editor::StandardsEdit::Every
                         ? MenuStandards::Every
                         : MenuStandards::Here;
+      } else if (j >= 0) {
+        standards = MenuStandards::Any;  // SHAPE is off: the commands, to switch it on again
       }
       items = menuItems(placeOf(hit), false, standards);
     } else {
       title = std::string(viewLabel(*v));
-      items = menuItems(Place::View, !selection_.empty());
+      items =
+          menuItems(Place::View, !selection_.empty(), MenuStandards::None, reference_ != nullptr);
     }
     activeView_ = *v;
   }

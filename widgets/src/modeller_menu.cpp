@@ -15,6 +15,7 @@ struct MenuAction {
   bool (*run)(Modeller&);
   // Shown only on a segment that standards shape, where edits go this way (None: always).
   MenuStandards when = MenuStandards::None;
+  bool needsPhotographs = false;  // shown only with reference photographs
 };
 
 template <Modeller::StandardsAction A>
@@ -77,6 +78,15 @@ const std::vector<MenuAction>& actions() {
        false,
        standardsAction<Modeller::StandardsAction::Delete>,
        MenuStandards::Any},
+      {"photographs",
+       {{P::View, 3}},
+       false,
+       [](Modeller& m) {
+         m.stepReferenceOpacity();
+         return true;
+       },
+       MenuStandards::None,
+       true},
       {"unpick",
        {{P::View, 2}},
        true,
@@ -106,7 +116,8 @@ Place placeOf(const Selection& hit) {
   return Place::View;
 }
 
-std::vector<PopupMenu::Item> menuItems(Place place, bool picked, MenuStandards standards) {
+std::vector<PopupMenu::Item> menuItems(Place place, bool picked, MenuStandards standards,
+                                       bool photographs) {
   std::vector<std::pair<int, PopupMenu::Item>> ordered;
   for (const ModeInfo& m : modeTable()) {
     for (const MenuSlot& s : m.places) {
@@ -117,7 +128,7 @@ std::vector<PopupMenu::Item> menuItems(Place place, bool picked, MenuStandards s
   }
   const std::vector<MenuAction>& all = actions();
   for (size_t i = 0; i < all.size(); ++i) {
-    if (all[i].needsPick && !picked) continue;
+    if ((all[i].needsPick && !picked) || (all[i].needsPhotographs && !photographs)) continue;
     const MenuStandards when = all[i].when;
     if (when == MenuStandards::Any ? standards == MenuStandards::None
                                    : when != MenuStandards::None && when != standards) {
