@@ -18,6 +18,11 @@ before=$(sed -n 's/^ *"name": "\(.*\)",$/\1/p' "$target" | head -n 1)
 for k in $(seq "$times"); do
   "$stress" "$model" "$target" "$k" $mode >"$dir/progress.txt" 2>&1 &
   pid=$!
+  # With shapes, a version takes longer to start than the kill's delay (most of all under the
+  # sanitizers): wait for the first save to be reported, so that the kill lands in a later one.
+  if [ -n "$mode" ]; then
+    for _ in $(seq 400); do [ -s "$dir/progress.txt" ] && break; sleep 0.05; done
+  fi
   # Between 5 and 60 ms: long enough to be inside some save, not long enough to finish many.
   sleep "0.0$(printf '%02d' $((5 + RANDOM % 55)))"
   kill -KILL "$pid"
