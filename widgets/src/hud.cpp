@@ -12,8 +12,6 @@
 #include <algorithm>
 
 namespace human::widgets {
-namespace {
-
 vtkSmartPointer<vtkActor2D> polyActor(vtkPolyData* data) {
   vtkNew<vtkPolyDataMapper2D> mapper;
   mapper->SetInputData(data);
@@ -24,7 +22,25 @@ vtkSmartPointer<vtkActor2D> polyActor(vtkPolyData* data) {
   return actor;
 }
 
-}  // namespace
+ColouredQuads::ColouredQuads()
+    : points_(vtkSmartPointer<vtkPoints>::New()),
+      quads_(vtkSmartPointer<vtkCellArray>::New()),
+      colours_(vtkSmartPointer<vtkUnsignedCharArray>::New()) {
+  colours_->SetNumberOfComponents(3);
+}
+
+void ColouredQuads::add(double l, double b, double r, double t, const unsigned char rgb[3]) {
+  const vtkIdType ids[4] = {points_->InsertNextPoint(l, b, 0), points_->InsertNextPoint(r, b, 0),
+                            points_->InsertNextPoint(r, t, 0), points_->InsertNextPoint(l, t, 0)};
+  quads_->InsertNextCell(4, ids);
+  colours_->InsertNextTypedTuple(rgb);
+}
+
+void ColouredQuads::writeInto(vtkPolyData* data) const {
+  data->SetPoints(points_);
+  data->SetPolys(quads_);
+  data->GetCellData()->SetScalars(colours_);
+}
 
 CursorGlyph::CursorGlyph(vtkRenderer* overlay) {
   lines_ = vtkSmartPointer<vtkPolyData>::New();
@@ -181,17 +197,11 @@ int SlotBar::slotAt(int x, int windowWidth) {
 
 void SlotBar::show(const std::string& title, const std::vector<bool>& readable, int current,
                    int windowWidth, int windowHeight) {
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> quads;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetNumberOfComponents(3);
+  ColouredQuads quads;
   const double cell = static_cast<double>(windowWidth) / kSlots;
   const double bottom = windowHeight * 0.5 - 28, top = windowHeight * 0.5 + 28;
   auto quad = [&](double l, double b, double r, double t, const unsigned char c[3]) {
-    const vtkIdType ids[4] = {pts->InsertNextPoint(l, b, 0), pts->InsertNextPoint(r, b, 0),
-                              pts->InsertNextPoint(r, t, 0), pts->InsertNextPoint(l, t, 0)};
-    quads->InsertNextCell(4, ids);
-    colours->InsertNextTypedTuple(c);
+    quads.add(l, b, r, t, c);
   };
   const unsigned char frame[3] = {25, 60, 35}, full[3] = {225, 240, 215},
                       empty[3] = {185, 190, 182}, hot[3] = {60, 120, 70};
@@ -208,9 +218,7 @@ void SlotBar::show(const std::string& title, const std::vector<bool>& readable, 
     t->SetPosition((k + 0.5) * cell, (bottom + top) / 2);
     t->VisibilityOn();
   }
-  boxes_->SetPoints(pts);
-  boxes_->SetPolys(quads);
-  boxes_->GetCellData()->SetScalars(colours);
+  quads.writeInto(boxes_);
   actor_->VisibilityOn();
   title_->SetInput(title.c_str());
   title_->SetPosition(windowWidth / 2.0, top + 12);

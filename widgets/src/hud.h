@@ -3,15 +3,35 @@
 #pragma once
 
 #include <vtkActor2D.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <string>
 #include <vector>
 
 namespace human::widgets {
+
+/// A 2-D actor drawing `data`'s cells, each in its own RGB colour (cell scalars).
+vtkSmartPointer<vtkActor2D> polyActor(vtkPolyData* data);
+
+/// Filled rectangles in display pixels, each in its colour, for a polyActor's data.
+class ColouredQuads {
+ public:
+  ColouredQuads();
+  void add(double left, double bottom, double right, double top, const unsigned char rgb[3]);
+  /// Replaces `data`'s points, polygons and cell colours with the rectangles.
+  void writeInto(vtkPolyData* data) const;
+
+ private:
+  vtkSmartPointer<vtkPoints> points_;
+  vtkSmartPointer<vtkCellArray> quads_;
+  vtkSmartPointer<vtkUnsignedCharArray> colours_;
+};
 
 /// A glyph drawn at the pointer: a box while an object is attached to the mouse, an hourglass
 /// while busy, "X" over an I/O slot that cannot be read, "R" over a readable one.

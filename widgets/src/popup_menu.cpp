@@ -11,6 +11,8 @@
 
 #include <algorithm>
 
+#include "hud.h"
+
 namespace human::widgets {
 namespace {
 
@@ -24,12 +26,7 @@ constexpr unsigned char kTitle[3] = {190, 210, 185};
 
 PopupMenu::PopupMenu(vtkRenderer* overlay) : overlay_(overlay) {
   boxes_ = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPolyDataMapper2D> mapper;
-  mapper->SetInputData(boxes_);
-  mapper->SetColorModeToDirectScalars();
-  mapper->SetScalarModeToUseCellData();
-  background_ = vtkSmartPointer<vtkActor2D>::New();
-  background_->SetMapper(mapper);
+  background_ = polyActor(boxes_);
   background_->VisibilityOff();
   overlay_->AddActor2D(background_);
 }
@@ -87,15 +84,9 @@ int PopupMenu::hover(int x, int y) {
 
 void PopupMenu::rebuild() {
   if (!open_) return;
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> quads;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetNumberOfComponents(3);
+  ColouredQuads quads;
   auto quad = [&](double l, double b, double r, double t, const unsigned char c[3]) {
-    const vtkIdType ids[4] = {pts->InsertNextPoint(l, b, 0), pts->InsertNextPoint(r, b, 0),
-                              pts->InsertNextPoint(r, t, 0), pts->InsertNextPoint(l, t, 0)};
-    quads->InsertNextCell(4, ids);
-    colours->InsertNextTypedTuple(c);
+    quads.add(l, b, r, t, c);
   };
   const int titleH = showTitle_ ? kTitleHeight : 0;
   int first[4], last[4];
@@ -111,9 +102,7 @@ void PopupMenu::rebuild() {
     itemBox(i, b);
     quad(b[0], b[1] + 1, b[2], b[3] - 1, i == highlighted_ ? kHot : kItem);
   }
-  boxes_->SetPoints(pts);
-  boxes_->SetPolys(quads);
-  boxes_->GetCellData()->SetScalars(colours);
+  quads.writeInto(boxes_);
   background_->VisibilityOn();
 
   const int rows = size() + (titleH ? 1 : 0);

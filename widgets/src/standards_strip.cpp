@@ -15,6 +15,7 @@
 #include <numeric>
 
 #include "human/basis.h"
+#include "hud.h"
 
 namespace human::widgets {
 namespace {
@@ -34,16 +35,6 @@ struct Line {
   std::vector<Eigen::Vector2d> points;
   const unsigned char* colour;
 };
-
-vtkSmartPointer<vtkActor2D> polyActor(vtkPolyData* data) {
-  vtkNew<vtkPolyDataMapper2D> mapper;
-  mapper->SetInputData(data);
-  mapper->SetColorModeToDirectScalars();
-  mapper->SetScalarModeToUseCellData();
-  auto actor = vtkSmartPointer<vtkActor2D>::New();
-  actor->SetMapper(mapper);
-  return actor;
-}
 
 vtkSmartPointer<vtkTextActor> makeText(int size, bool bold) {
   auto t = vtkSmartPointer<vtkTextActor>::New();
@@ -235,15 +226,9 @@ void StandardsStrip::build(const human::Body& body, const human::JointShapes& js
 }
 
 void StandardsStrip::frame() {
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> quads;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetNumberOfComponents(3);
+  ColouredQuads quads;
   auto quad = [&](double l, double b, double r, double t, const unsigned char c[3]) {
-    const vtkIdType ids[4] = {pts->InsertNextPoint(l, b, 0), pts->InsertNextPoint(r, b, 0),
-                              pts->InsertNextPoint(r, t, 0), pts->InsertNextPoint(l, t, 0)};
-    quads->InsertNextCell(4, ids);
-    colours->InsertNextTypedTuple(c);
+    quads.add(l, b, r, t, c);
   };
   for (const Cell& cell : cells_) {
     const int* b = cell.box;
@@ -252,9 +237,7 @@ void StandardsStrip::frame() {
     quad(b[0] - w, b[1] - w, b[2] + w, b[3] + w, here ? kCurrent : kFrame);
     quad(b[0], b[1], b[2], b[3], kFill);
   }
-  boxes_->SetPoints(pts);
-  boxes_->SetPolys(quads);
-  boxes_->GetCellData()->SetScalars(colours);
+  quads.writeInto(boxes_);
   for (size_t c = 0; c < cells_.size() && c < captions_.size(); ++c) {
     captions_[c]->GetTextProperty()->SetBold(cells_[c].standard == current_);
   }
